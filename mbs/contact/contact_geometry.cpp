@@ -9,6 +9,20 @@
 
 namespace vti::mbs {
 
+namespace {
+void index_blocks(WheelSamples& w) {
+  const std::size_t n = w.h_m.size(), blocks = (n + WheelSamples::kBlock - 1) / WheelSamples::kBlock;
+  w.block_h_min_m.assign(blocks, 0.0);
+  w.block_h_max_m.assign(blocks, 0.0);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const auto first = w.h_m.begin() + b * WheelSamples::kBlock;
+    const auto [lo, hi] = std::minmax_element(first, w.h_m.begin() + std::min(n, (b + 1) * WheelSamples::kBlock));
+    w.block_h_min_m[b] = *lo;
+    w.block_h_max_m[b] = *hi;
+  }
+}
+}  // namespace
+
 WheelSamples sample_wheel(const WheelsetContactSetup& s) {
   const Profile& p = s.wheel_profile;
   const int n = static_cast<int>(std::ceil((p.y_max() - p.y_min()) / s.grid_step_m));
@@ -20,6 +34,7 @@ WheelSamples sample_wheel(const WheelsetContactSetup& s) {
     w.e_m.push_back(0.5 * s.back_to_back_m + (y - s.flange_back_pos_m));
     w.h_m.push_back(p.z_at(y) - s.nominal_radius_m);
   }
+  index_blocks(w);
   return w;
 }
 
@@ -68,6 +83,9 @@ RailShape sample_rail_shape(const Profile& profile, double cant_rad, double step
     const int a = std::max(0, i - 1), b = std::min(n, i + 1);
     g.slope[i] = (g.z_m[b] - g.z_m[a]) / ((b - a) * step);
   }
+  g.block_max_z_m.assign((g.z_m.size() + RailShape::kBlock - 1) / RailShape::kBlock, -INFINITY);
+  for (std::size_t i = 0; i < g.z_m.size(); ++i)
+    g.block_max_z_m[i / RailShape::kBlock] = std::max(g.block_max_z_m[i / RailShape::kBlock], g.z_m[i]);
   return g;
 }
 
@@ -97,6 +115,7 @@ WheelSamples sample_wheel_back(const WheelsetContactSetup& s) {
     w.e_m.push_back(0.5 * s.back_to_back_m + (y - s.flange_back_pos_m));
     w.h_m.push_back(z - s.nominal_radius_m);
   }
+  index_blocks(w);
   return w;
 }
 
@@ -112,18 +131,15 @@ RailGrid place_rail(const RailShape& shape, double origin_eta_m, double origin_z
   return g;
 }
 
-void interpenetration(const WheelSamples& w, const RailGrid& g, const SidePose& pose,
-                      std::vector<GapSample>& out) {
-  out.clear();
-  const double cr = std::cos(pose.roll_rad), sr = std::sin(pose.roll_rad), cy = std::cos(pose.yaw_rad);
+WheelOnRail::WheelOnRail(const WheelSamples& w, const RailGrid& g, const SidePose& pose)
+    : wheel(&w), rail(&g) {
+  cr = std::cos(pose.roll_rad), sr = std::sin(pose.roll_rad), cy = std::cos(pose.yaw_rad);
   // Wheel point into the displaced rail's rest frame: P = o + R(-ρ)(W - o - u).
-  const double cq = std::cos(pose.rail_roll_rad), sq = std::sin(pose.rail_roll_rad);
-  const double ox = g.origin_eta_m + pose.rail_u_eta_m, oz = g.origin_z_m + pose.rail_u_z_m;
-  const double inv_step = 1.0 / g.step_m;
-  const int last = g.last();
-  const double* zs = g.shape->z_m.data();
-  // Hot loop (every wheel, every step): no transcendental functions per sample; the arc
-  // length and the slope angle are worked out by the patch code for the few samples in contact.
+  cq = std::cos(pose.rail_roll_rad), sq = std::sin(pose.rail_roll_rad);
+  ox = g.origin_eta_m + pose.rail_u_eta_m, oz = g.origin_z_m + pose.rail_u_z_m;
+  inv_step = 1.0 / g.step_m;
+  pose_eta = pose.eta_m, pose_z = pose.z_axle_m;
+  last = g.last();
   // Only wheel samples that can lie over the rail: e is increasing, so two binary searches on
   // e against the rail grid's span (widened by what roll and rail motion can shift, 20 mm + |h|·|roll|).
   const double margin = 0.02 + 0.6 * (std::abs(sr) + std::abs(sq));
@@ -131,29 +147,26 @@ void interpenetration(const WheelSamples& w, const RailGrid& g, const SidePose& 
   const double e_hi = (g.eta0_m + g.step_m * last - pose.eta_m) / cy + margin;
   // (A check rail's grid runs over heights: every sample of the wheel's back is tried.)
   const bool sideways = g.search_rotation_rad != 0;
-  const auto j_begin = sideways ? std::size_t{0} : static_cast<std::size_t>(
+  j_begin = sideways ? std::size_t{0} : static_cast<std::size_t>(
       std::lower_bound(w.e_m.begin(), w.e_m.end(), e_lo) - w.e_m.begin());
-  const auto j_end = sideways ? w.e_m.size() : static_cast<std::size_t>(
+  j_end = sideways ? w.e_m.size() : static_cast<std::size_t>(
       std::upper_bound(w.e_m.begin(), w.e_m.end(), e_hi) - w.e_m.begin());
-  constexpr double kFar = 1e-3;
-  GapSample pending;
+}
+
+void interpenetration(const WheelSamples& w, const RailGrid& g, const SidePose& pose,
+                      std::vector<GapSample>& out) {
+  out.clear();
+  // Hot loop (every wheel, every step): no transcendental functions per sample; the arc
+  // length and the slope angle are worked out by the patch code for the few samples in contact.
+  const WheelOnRail map(w, g, pose);
+  GapSample pending, q;
   bool have_pending = false;
-  for (std::size_t j = j_begin; j < j_end; ++j) {
-    const double e = w.e_m[j] * cy, h = w.h_m[j];
-    const double wx = pose.eta_m + cr * e - sr * h, wz = pose.z_axle_m + sr * e + cr * h;
-    const double dx = wx - ox, dz = wz - oz;
-    const double eta = g.origin_eta_m + cq * dx + sq * dz;
-    const double z = g.origin_z_m - sq * dx + cq * dz;
-    const double u = (eta - g.eta0_m) * inv_step;
-    if (!(u >= 0 && u <= last)) continue;  // also NaN: it must never become an index
-    const int k = std::min(last - 1, static_cast<int>(u));
-    const double t = u - k;
-    const double zr = g.origin_z_m + zs[k] + t * (zs[k + 1] - zs[k]);
-    const GapSample q{eta, z, zr - z, 1.0, 0.0, 0.0, static_cast<int>(j)};
-    // Samples more than kFar apart from the rail are kept only at the two ends of their run:
+  for (std::size_t j = map.j_begin; j < map.j_end; ++j) {
+    if (!map.sample(j, q)) continue;
+    // Samples more than kFarGap_m apart from the rail are kept only at the two ends of their run:
     // that still separates two regions and gives each region its true outer neighbours.
-    if (q.d_m < -kFar) {
-      if (out.empty() || out.back().d_m >= -kFar) {
+    if (q.d_m < -kFarGap_m) {
+      if (out.empty() || out.back().d_m >= -kFarGap_m) {
         out.push_back(q);
         have_pending = false;
       } else {
@@ -167,7 +180,7 @@ void interpenetration(const WheelSamples& w, const RailGrid& g, const SidePose& 
   }
 }
 
-void complete_region(const RailGrid& g, std::vector<GapSample>& gap, std::size_t j0, std::size_t j1) {
+void complete_region(const RailGrid& g, std::span<GapSample> gap, std::size_t j0, std::size_t j1) {
   const double inv_step = 1.0 / g.step_m;
   const int last = g.last();
   const auto& slope = g.shape->slope;

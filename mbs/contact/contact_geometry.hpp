@@ -6,6 +6,9 @@
 // Everything is worked in the side frame of one wheel: η lateral, growing outwards from the
 // track centre (η = y on the left, -y on the right), z up. A roll of the wheelset or rail by
 // φ (right-handed about +x) is a rotation by φ_s = ±φ in the (η, z) plane.
+#include <algorithm>
+#include <cmath>
+#include <span>
 #include <vector>
 
 #include "mbs/contact/wheelset_contact.hpp"
@@ -16,6 +19,10 @@ namespace vti::mbs {
 // axle (negative), sampled uniformly in the profile's y.
 struct WheelSamples {
   std::vector<double> e_m, h_m, y_profile_m;
+  // Per block of kBlock consecutive samples (block b: samples [b·kBlock, (b+1)·kBlock)), the
+  // range of h: with e increasing, it bounds where the block can lie (contact_region_search.hpp).
+  static constexpr std::size_t kBlock = 16;
+  std::vector<double> block_h_min_m, block_h_max_m;
 };
 WheelSamples sample_wheel(const WheelsetContactSetup& setup);
 
@@ -30,6 +37,10 @@ WheelSamples sample_wheel(const WheelsetContactSetup& setup);
 struct RailShape {
   double y0_m = 0, step_m = 0;        // turned-profile lateral coordinate of sample 0, spacing
   std::vector<double> z_m, slope;     // height and dz/dy at the grid points
+  // Highest z_m of each block of kBlock grid points (block b: points [b·kBlock, (b+1)·kBlock)):
+  // an upper bound of the rail over any lateral interval (contact_region_search.hpp).
+  static constexpr std::size_t kBlock = 8;
+  std::vector<double> block_max_z_m;
   double cant_rad = 0;                // total turn of the profile: cant + search rotation
   double search_rotation_rad = 0;     // 0 for running rails, π/2 for check rails
 };
@@ -70,6 +81,36 @@ struct SidePose {
   double rail_u_eta_m = 0, rail_u_z_m = 0, rail_roll_rad = 0;
 };
 
+// The rigid map of wheel sample j into the displaced rail's rest frame for one pose, shared by the
+// contact searches so that every sample comes out of the same arithmetic, bit for bit.
+struct WheelOnRail {
+  const WheelSamples* wheel;
+  const RailGrid* rail;
+  double cr, sr, cy, cq, sq, ox, oz, inv_step, pose_eta, pose_z;
+  int last;
+  std::size_t j_begin, j_end;  // the wheel samples that can lie over the rail grid
+  WheelOnRail(const WheelSamples& w, const RailGrid& g, const SidePose& pose);
+  // Sample j; false when it lies beside the rail grid (or is NaN: it must never become an index).
+  bool sample(std::size_t j, GapSample& q) const {
+    const double e = wheel->e_m[j] * cy, h = wheel->h_m[j];
+    const double wx = pose_eta + cr * e - sr * h, wz = pose_z + sr * e + cr * h;
+    const double dx = wx - ox, dz = wz - oz;
+    const double eta = rail->origin_eta_m + cq * dx + sq * dz;
+    const double z = rail->origin_z_m - sq * dx + cq * dz;
+    const double u = (eta - rail->eta0_m) * inv_step;
+    if (!(u >= 0 && u <= last)) return false;
+    const int k = std::min(last - 1, static_cast<int>(u));
+    const double t = u - k;
+    const double* zs = rail->shape->z_m.data();
+    const double zr = rail->origin_z_m + zs[k] + t * (zs[k + 1] - zs[k]);
+    q = GapSample{eta, z, zr - z, 1.0, 0.0, 0.0, static_cast<int>(j)};
+    return true;
+  }
+};
+
+// Samples farther than this from the rail are kept in `interpenetration` only at the ends of their run.
+constexpr double kFarGap_m = 1e-3;
+
 // Fills `out` with the samples of the wheel that lie over the rail grid, in order; the fields
 // marked * are left zero (the hot loop stays free of transcendental functions). Of a run of
 // samples more than 1 mm clear of the rail only its first and last are kept.
@@ -77,6 +118,6 @@ void interpenetration(const WheelSamples& wheel, const RailGrid& rail, const Sid
                       std::vector<GapSample>& out);
 // Fills the * fields for the samples [j0, j1) of one region (arc length from gap[j0]); the
 // neighbours used for the region's zero crossings need only their d and η.
-void complete_region(const RailGrid& rail, std::vector<GapSample>& gap, std::size_t j0, std::size_t j1);
+void complete_region(const RailGrid& rail, std::span<GapSample> gap, std::size_t j0, std::size_t j1);
 
 }  // namespace vti::mbs

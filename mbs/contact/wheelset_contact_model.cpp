@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "mbs/contact/contact_geometry.hpp"
+#include "mbs/contact/contact_region_search.hpp"
 #include "mbs/contact/creepage_kinematics.hpp"
 #include "mbs/contact/exact_patch.hpp"
 #include "mbs/contact/hertz.hpp"
@@ -53,53 +54,23 @@ struct WheelsetContactModel::Impl {
     double max_vertical_penetration = -1e9;           // over all rails of the side
   };
   // normal_only: skip the tangential problem (the load iteration of the exact method).
+  // first_touch: also find max_vertical_penetration (the reference search, which looks at every
+  // sample; contact_region_search.hpp), else it stays at its initial value.
   SideResult evaluate_side(Side side, const WheelsetKinematics& k, std::span<const RailMotion> motion,
-                           std::span<const RailGrid> grids, double dz, bool normal_only = false) const;
+                           std::span<const RailGrid> grids, double dz, bool normal_only = false,
+                           bool first_touch = false) const;
   // Load-driven (rigid rails): the wheel lowered from first touch until the vertical force on its
   // rails is `load`; approach-driven: lowered by `approach_m` below first touch.
   SideResult side_for_load(Side side, const WheelsetKinematics& k, std::span<const RailGrid> grids, double load) const;
   SideResult side_for_approach(Side side, const WheelsetKinematics& k, std::span<const RailGrid> grids,
                                double approach_m) const;
   void patch(Side side, int rail_index, const RailGrid& grid, const WheelSamples& wheel, const RailMotion& m,
-             std::vector<GapSample>& gap, std::size_t j0, std::size_t j1, const SidePose& pose,
+             std::span<GapSample> gap, std::size_t j0, std::size_t j1, const SidePose& pose,
              const WheelsetKinematics& k, bool normal_only, SideResult& out) const;
 };
 
 namespace {
 double sign_of(Side s) { return s == Side::left ? 1.0 : -1.0; }
-
-// Patch merging rule (docs/PHYSICS.md §4, "Several patches"): the region [j0, j1) of positive
-// interpenetration takes in the next region on the same rail while the gap between them is
-// narrower than `merge_gap_m` along the rail surface AND its largest separation is smaller than
-// the shallower region's depth. Such a gap is closed by the elastic approach of its neighbours
-// (a dip shallower than the approach, narrower than a semi-axis): the two are one contact with a
-// two-lobed pressure, which the strips of the semi-Hertzian method represent. Wider or deeper
-// gaps keep the regions apart: two contacts, each with its own creepages at its own centre.
-// Regions on different rails are never merged. Returns the end of the merged region.
-std::size_t merged_region_end(const std::vector<GapSample>& gap, std::size_t j0, std::size_t j1, double merge_gap_m) {
-  double depth = 0;
-  for (std::size_t i = j0; i < j1; ++i) depth = std::max(depth, gap[i].d_m);
-  while (j1 < gap.size()) {
-    std::size_t n0 = j1;
-    while (n0 < gap.size() && gap[n0].d_m <= 0) ++n0;
-    if (n0 == gap.size()) break;
-    std::size_t n1 = n0;
-    double next_depth = 0;
-    while (n1 < gap.size() && gap[n1].d_m > 0) next_depth = std::max(next_depth, gap[n1++].d_m);
-    double separation = 0, width = 0;
-    for (std::size_t i = j1; i <= n0; ++i) {
-      if (i < n0) separation = std::max(separation, -gap[i].d_m);
-      // Along the rail surface (z + d), from the last sample in contact to the first of the next.
-      const double de = gap[i].eta_m - gap[i - 1].eta_m;
-      const double dzr = (gap[i].z_m + gap[i].d_m) - (gap[i - 1].z_m + gap[i - 1].d_m);
-      width += std::sqrt(de * de + dzr * dzr);
-    }
-    if (!(width < merge_gap_m && separation < std::min(depth, next_depth))) break;
-    j1 = n1;
-    depth = std::max(depth, next_depth);
-  }
-  return j1;
-}
 
 }  // namespace
 
@@ -214,13 +185,13 @@ double WheelsetContactModel::rest_axle_height_m() const { return impl_->rest_axl
 
 WheelsetContactModel::Impl::SideResult WheelsetContactModel::Impl::evaluate_side(
     Side side, const WheelsetKinematics& k, std::span<const RailMotion> motion, std::span<const RailGrid> grids,
-    double dz, bool normal_only) const {
+    double dz, bool normal_only, bool first_touch) const {
   const double sg = sign_of(side);
   SideResult out;
   out.contact.force_on_each_rail_N.assign(grids.size(), Eigen::Vector3d::Zero());
   out.contact.y_on_each_rail_m.assign(grids.size(), 0.0);
   std::vector<double> weight(grids.size(), 0.0);
-  thread_local std::vector<GapSample> gap;
+  thread_local ContactRegions regions;
   for (std::size_t r = 0; r < grids.size(); ++r) {
     const RailMotion m = r < motion.size() ? motion[r] : RailMotion{};
     SidePose pose;
@@ -234,23 +205,17 @@ WheelsetContactModel::Impl::SideResult WheelsetContactModel::Impl::evaluate_side
     const bool sideways = grids[r].search_rotation_rad != 0;
     pose.rail_roll_rad = sg * m.roll_rad - grids[r].search_rotation_rad;
     const WheelSamples& surface = sideways ? wheel_back : wheel;
-    interpenetration(surface, grids[r], pose, gap);
-    if (!sideways) {  // first touch from above: the running rails only
-      double deepest = out.max_vertical_penetration;  // a local: the compiler keeps it in a register
-      for (const auto& q : gap) deepest = std::max(deepest, q.d_m);
-      out.max_vertical_penetration = deepest;
+    if (first_touch && !sideways) {
+      find_contact_regions_reference(surface, grids[r], pose, setup.patch_merge_gap_m, regions);
+      out.max_vertical_penetration = std::max(out.max_vertical_penetration, regions.deepest_m);
+    } else {
+      find_contact_regions(surface, grids[r], pose, setup.patch_merge_gap_m, regions);
     }
-    std::size_t j = 0;
-    while (j < gap.size()) {
-      if (gap[j].d_m <= 0) {
-        ++j;
-        continue;
-      }
-      std::size_t e = j;
-      while (e < gap.size() && gap[e].d_m > 0) ++e;
-      e = merged_region_end(gap, j, e, setup.patch_merge_gap_m);
+    for (const ContactRegion& region : regions.regions) {
+      const std::span<GapSample> gap = std::span(regions.samples).subspan(region.begin, region.end - region.begin);
       const std::size_t before = out.contact.patches.size();
-      patch(side, static_cast<int>(r), grids[r], surface, m, gap, j, e, pose, k, normal_only, out);
+      patch(side, static_cast<int>(r), grids[r], surface, m, gap, region.j0 - region.begin, region.j1 - region.begin,
+            pose, k, normal_only, out);
       for (std::size_t p = before; p < out.contact.patches.size(); ++p) {
         const auto& cp = out.contact.patches[p];
         out.contact.force_on_each_rail_N[r] += cp.force_on_rail_N;
@@ -258,7 +223,6 @@ WheelsetContactModel::Impl::SideResult WheelsetContactModel::Impl::evaluate_side
         out.contact.y_on_each_rail_m[r] += w * cp.y_rail_m;
         weight[r] += w;
       }
-      j = e;
     }
   }
   for (std::size_t r = 0; r < grids.size(); ++r) {
@@ -269,7 +233,7 @@ WheelsetContactModel::Impl::SideResult WheelsetContactModel::Impl::evaluate_side
 }
 
 void WheelsetContactModel::Impl::patch(Side side, int rail_index, const RailGrid& grid,
-                                       const WheelSamples& wheel, const RailMotion& m, std::vector<GapSample>& gap,
+                                       const WheelSamples& wheel, const RailMotion& m, std::span<GapSample> gap,
                                        std::size_t j0, std::size_t j1, const SidePose& pose,
                                        const WheelsetKinematics& k, bool normal_only, SideResult& out) const {
   const double sg = sign_of(side);
@@ -488,7 +452,7 @@ WheelsetContactModel::Impl::SideResult WheelsetContactModel::Impl::side_for_load
     Side side, const WheelsetKinematics& k, std::span<const RailGrid> grids, double load) const {
   if (!(load > 0) || !std::isfinite(load))
     throw std::invalid_argument("contact: load per wheel must be positive, got " + std::to_string(load));
-  const auto start = evaluate_side(side, k, {}, grids, 0.0);
+  const auto start = evaluate_side(side, k, {}, grids, 0.0, false, true);
   if (start.max_vertical_penetration < -1e8)
     throw std::invalid_argument("contact: the wheel lies over no rail in this position");
   // Lower the wheel by δ from first touch (axle shift touch - δ). The load grows as δ^(3/2)
@@ -541,7 +505,7 @@ WheelsetContactModel::Impl::SideResult WheelsetContactModel::Impl::side_for_appr
     Side side, const WheelsetKinematics& k, std::span<const RailGrid> grids, double approach_m) const {
   if (!(approach_m >= 0) || !std::isfinite(approach_m))
     throw std::invalid_argument("contact: approach must be >= 0, got " + std::to_string(approach_m));
-  const auto start = evaluate_side(side, k, {}, grids, 0.0);
+  const auto start = evaluate_side(side, k, {}, grids, 0.0, false, true);
   if (start.max_vertical_penetration < -1e8)
     throw std::invalid_argument("contact: the wheel lies over no rail in this position");
   return evaluate_side(side, k, {}, grids, start.max_vertical_penetration - approach_m);

@@ -1,0 +1,230 @@
+#include "mbs/contact/contact_region_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vti::mbs {
+
+namespace {
+
+// Patch merging rule (docs/PHYSICS.md §4, "Several patches"): the region [j0, j1) of positive
+// interpenetration takes in the next region on the same rail while the gap between them is
+// narrower than `merge_gap_m` along the rail surface AND its largest separation is smaller than
+// the shallower region's depth. Such a gap is closed by the elastic approach of its neighbours
+// (a dip shallower than the approach, narrower than a semi-axis): the two are one contact with a
+// two-lobed pressure, which the strips of the semi-Hertzian method represent. Wider or deeper
+// gaps keep the regions apart: two contacts, each with its own creepages at its own centre.
+// Regions on different rails are never merged.
+//
+// The test for one gap: `between` runs from the last sample of the region so far to the first
+// of the next one. Width along the rail surface (z + d) over the samples between.
+bool gap_closes(std::span<const GapSample> between, double depth, double next_depth, double merge_gap_m) {
+  double separation = 0, width = 0;
+  for (std::size_t i = 1; i < between.size(); ++i) {
+    if (i + 1 < between.size()) separation = std::max(separation, -between[i].d_m);
+    const double de = between[i].eta_m - between[i - 1].eta_m;
+    const double dzr = (between[i].z_m + between[i].d_m) - (between[i - 1].z_m + between[i - 1].d_m);
+    width += std::sqrt(de * de + dzr * dzr);
+  }
+  return width < merge_gap_m && separation < std::min(depth, next_depth);
+}
+
+double depth_of(std::span<const GapSample> run) {
+  double depth = 0;
+  for (const auto& q : run) depth = std::max(depth, q.d_m);
+  return depth;
+}
+
+// End of the region starting at [j0, j1) once the rule has taken in its neighbours.
+std::size_t merged_region_end(const std::vector<GapSample>& gap, std::size_t j0, std::size_t j1, double merge_gap_m) {
+  double depth = depth_of(std::span(gap).subspan(j0, j1 - j0));
+  while (j1 < gap.size()) {
+    std::size_t n0 = j1;
+    while (n0 < gap.size() && gap[n0].d_m <= 0) ++n0;
+    if (n0 == gap.size()) break;
+    std::size_t n1 = n0;
+    while (n1 < gap.size() && gap[n1].d_m > 0) ++n1;
+    const double next_depth = depth_of(std::span(gap).subspan(n0, n1 - n0));
+    if (!gap_closes(std::span(gap).subspan(j1 - 1, n0 - j1 + 2), depth, next_depth, merge_gap_m)) break;
+    j1 = n1;
+    depth = std::max(depth, next_depth);
+  }
+  return j1;
+}
+
+void append_region(std::span<const GapSample> gap, std::size_t j0, std::size_t j1, ContactRegions& out) {
+  const std::size_t begin = j0 > 0 ? j0 - 1 : j0, end = j1 < gap.size() ? j1 + 1 : j1;
+  const std::size_t at = out.samples.size();
+  out.samples.insert(out.samples.end(), gap.begin() + begin, gap.begin() + end);
+  out.regions.push_back({at, at + (j0 - begin), at + (j1 - begin), at + (end - begin)});
+}
+
+// Upper bound of d over the wheel samples of block b (those over the rail), or -inf when none
+// of them can lie over the rail grid. The map is linear in (e, h): η = η0 + A cy e + B h,
+// z = z0 - B cy e + A h with A = cos(ρw - ρr), B = sin(ρr - ρw) written with the map's own
+// sines and cosines; over the block's box of (e, h) each term takes its extremes at the ends.
+double block_bound(const WheelOnRail& m, std::size_t b) {
+  constexpr double kRounding = 1e-9;  // m: far above the few 1e-16 m of rounding in the map
+  const WheelSamples& w = *m.wheel;
+  const RailGrid& g = *m.rail;
+  const std::size_t first = b * WheelSamples::kBlock;
+  const std::size_t last_j = std::min(w.e_m.size(), first + WheelSamples::kBlock) - 1;
+  const double A = m.cq * m.cr + m.sq * m.sr, B = m.sq * m.cr - m.cq * m.sr;
+  const double e0 = w.e_m[first] * m.cy, e1 = w.e_m[last_j] * m.cy;  // e0 <= e1
+  const double h0 = w.block_h_min_m[b], h1 = w.block_h_max_m[b];
+  const double dx = m.pose_eta - m.ox, dz = m.pose_z - m.oz;
+  const double eta_c = g.origin_eta_m + m.cq * dx + m.sq * dz, z_c = g.origin_z_m - m.sq * dx + m.cq * dz;
+  const double eta_lo = eta_c + std::min(A * e0, A * e1) + std::min(B * h0, B * h1) - kRounding;
+  const double eta_hi = eta_c + std::max(A * e0, A * e1) + std::max(B * h0, B * h1) + kRounding;
+  const double z_lo = z_c + std::min(-B * e0, -B * e1) + std::min(A * h0, A * h1) - kRounding;
+  const double u_lo = (eta_lo - g.eta0_m) * m.inv_step, u_hi = (eta_hi - g.eta0_m) * m.inv_step;
+  if (u_hi < 0 || u_lo > m.last) return -std::numeric_limits<double>::infinity();
+  if (!(u_lo <= u_hi)) return std::numeric_limits<double>::quiet_NaN();  // NaN pose: no bound
+  // Grid points [k_lo, k_hi] carry every interpolated height over the interval.
+  const auto k_lo = static_cast<std::size_t>(std::max(0.0, std::floor(u_lo)));
+  const auto k_hi = static_cast<std::size_t>(std::min<double>(m.last, std::floor(u_hi) + 1));
+  const auto& top = g.shape->block_max_z_m;
+  double z_rail = -std::numeric_limits<double>::infinity();
+  for (std::size_t rb = k_lo / RailShape::kBlock; rb <= k_hi / RailShape::kBlock; ++rb) z_rail = std::max(z_rail, top[rb]);
+  return g.origin_z_m + z_rail - z_lo + kRounding;
+}
+
+}  // namespace
+
+void find_contact_regions_reference(const WheelSamples& wheel, const RailGrid& rail, const SidePose& pose,
+                                    double merge_gap_m, ContactRegions& out) {
+  out.samples.clear();
+  out.regions.clear();
+  thread_local std::vector<GapSample> gap;
+  interpenetration(wheel, rail, pose, gap);
+  double deepest = -1e9;
+  for (const auto& q : gap) deepest = std::max(deepest, q.d_m);
+  out.deepest_m = deepest;
+  std::size_t j = 0;
+  while (j < gap.size()) {
+    if (gap[j].d_m <= 0) {
+      ++j;
+      continue;
+    }
+    std::size_t e = j;
+    while (e < gap.size() && gap[e].d_m > 0) ++e;
+    e = merged_region_end(gap, j, e, merge_gap_m);
+    append_region(gap, j, e, out);
+    j = e;
+  }
+}
+
+void find_contact_regions(const WheelSamples& wheel, const RailGrid& rail, const SidePose& pose, double merge_gap_m,
+                          ContactRegions& out) {
+  if (rail.search_rotation_rad != 0 || wheel.block_h_min_m.empty() || rail.shape->block_max_z_m.empty())
+    return find_contact_regions_reference(wheel, rail, pose, merge_gap_m, out);
+  out.samples.clear();
+  out.regions.clear();
+  out.deepest_m = std::numeric_limits<double>::quiet_NaN();
+  const WheelOnRail map(wheel, rail, pose);
+
+  // The runs of positive d over the samples over the rail, in order; each with the sample over
+  // the rail just before and just after it (if any): interpenetration() keeps those two (a
+  // sample next to one within kFarGap_m of the rail always is), so they are the runs' neighbours.
+  struct Run {
+    std::size_t first = 0, last = 0;  // into `run_samples`: [first, last)
+    bool has_before = false, has_after = false;
+    GapSample before, after;
+  };
+  thread_local std::vector<GapSample> run_samples;
+  thread_local std::vector<Run> runs;
+  run_samples.clear();
+  runs.clear();
+  GapSample q;
+  bool open = false;
+  std::size_t block = std::numeric_limits<std::size_t>::max();
+  bool block_clear = false;
+  for (std::size_t j = map.j_begin; j < map.j_end;) {
+    if (!open) {
+      if (j / WheelSamples::kBlock != block) {
+        block = j / WheelSamples::kBlock;
+        block_clear = block_bound(map, block) <= 0;
+      }
+      if (block_clear) {
+        j = (block + 1) * WheelSamples::kBlock;
+        continue;
+      }
+    }
+    if (!map.sample(j++, q)) continue;
+    if (std::isnan(q.d_m)) return find_contact_regions_reference(wheel, rail, pose, merge_gap_m, out);
+    if (q.d_m > 0) {
+      if (!open) {
+        Run r;
+        r.first = run_samples.size();
+        for (std::size_t i = q.wheel_index; i-- > map.j_begin;)
+          if (map.sample(i, r.before)) {
+            r.has_before = true;
+            break;
+          }
+        runs.push_back(r);
+        open = true;
+      }
+      run_samples.push_back(q);
+    } else if (open) {
+      runs.back().last = run_samples.size();
+      runs.back().has_after = true;
+      runs.back().after = q;
+      open = false;
+    }
+  }
+  if (open) runs.back().last = run_samples.size();
+
+  // Merging (gap_closes) needs the samples interpenetration() keeps between two runs. The width
+  // along the rail is at least the lateral distance of the two runs' facing ends: wider than
+  // the merge gap (with rounding), the rule cannot merge and they are not needed.
+  thread_local std::vector<GapSample> between;
+  auto kept_between = [&](const GapSample& a, const GapSample& b) {
+    between.clear();
+    between.push_back(a);
+    GapSample pending, s;
+    bool have_pending = false;
+    for (std::size_t i = a.wheel_index + 1; i < static_cast<std::size_t>(b.wheel_index); ++i) {
+      if (!map.sample(i, s)) continue;
+      if (s.d_m < -kFarGap_m) {  // as interpenetration(): a run of far samples by its two ends
+        if (between.back().d_m >= -kFarGap_m) {
+          between.push_back(s);
+          have_pending = false;
+        } else {
+          pending = s;
+          have_pending = true;
+        }
+        continue;
+      }
+      if (have_pending) between.push_back(pending), have_pending = false;
+      between.push_back(s);
+    }
+    if (have_pending) between.push_back(pending);
+    between.push_back(b);
+  };
+  const std::span<const GapSample> all(run_samples);
+  for (std::size_t r = 0; r < runs.size();) {
+    const std::size_t at = out.samples.size();
+    if (runs[r].has_before) out.samples.push_back(runs[r].before);
+    const std::size_t j0 = out.samples.size();
+    out.samples.insert(out.samples.end(), all.begin() + runs[r].first, all.begin() + runs[r].last);
+    double depth = depth_of(all.subspan(runs[r].first, runs[r].last - runs[r].first));
+    std::size_t n = r + 1;
+    for (; n < runs.size(); ++n) {
+      const GapSample &a = run_samples[runs[n - 1].last - 1], &b = run_samples[runs[n].first];
+      if (!(std::abs(b.eta_m - a.eta_m) < merge_gap_m * (1 + 1e-9) + 1e-12)) break;
+      const double next_depth = depth_of(all.subspan(runs[n].first, runs[n].last - runs[n].first));
+      kept_between(a, b);
+      if (!gap_closes(between, depth, next_depth, merge_gap_m)) break;
+      out.samples.insert(out.samples.end(), between.begin() + 1, between.end() - 1);
+      out.samples.insert(out.samples.end(), all.begin() + runs[n].first, all.begin() + runs[n].last);
+      depth = std::max(depth, next_depth);
+    }
+    const std::size_t j1 = out.samples.size();
+    if (runs[n - 1].has_after) out.samples.push_back(runs[n - 1].after);
+    out.regions.push_back({at, j0, j1, out.samples.size()});
+    r = n;
+  }
+}
+
+}  // namespace vti::mbs

@@ -1,0 +1,44 @@
+#pragma once
+// Contact regions of one wheel on one rail (docs/PHYSICS.md §4, "Several patches"): the runs of
+// positive undeformed interpenetration, merged by the stated rule, each with its neighbouring
+// samples (where the interpenetration crosses zero). What the patch code takes.
+//
+// Two searches give the same regions, sample for sample and bit for bit:
+//  - find_contact_regions_reference: every wheel sample over the rail (interpenetration()), then
+//    the runs and the merging rule over that list;
+//  - find_contact_regions: the same samples, but a block of WheelSamples::kBlock wheel samples
+//    is skipped when a bound proves none of them can touch: from the block's lateral and height
+//    range (e increasing, h within its block range) the rigid map gives an interval of η and a
+//    lowest z; the rail is nowhere higher over that interval than its highest grid point
+//    (RailShape::block_max_z_m); if that lies below the lowest z (with 1 nm for rounding), no
+//    sample of the block is in contact. The bound needs no slope limit, so steep flanks are only
+//    skipped less often. Skipped samples are never needed except as the zero-crossing
+//    neighbours of a region (evaluated one by one) and between two regions that might merge
+//    (re-evaluated, as interpenetration() keeps them, where the rule has to look at them).
+// Check rails (searched sideways over every sample) take the reference search.
+#include <cstddef>
+#include <vector>
+
+#include "mbs/contact/contact_geometry.hpp"
+
+namespace vti::mbs {
+
+// Region r: samples[begin, end) hold it with its neighbours; [j0, j1) is the region itself
+// (begin < j0 when it has a neighbour before it, j1 < end when it has one after it).
+struct ContactRegion {
+  std::size_t begin = 0, j0 = 0, j1 = 0, end = 0;
+};
+struct ContactRegions {
+  std::vector<GapSample> samples;
+  std::vector<ContactRegion> regions;
+  // Largest vertical interpenetration over the samples interpenetration() keeps (first touch of
+  // the load-driven search); the reference search only, NaN from the fast one.
+  double deepest_m = 0;
+};
+
+void find_contact_regions_reference(const WheelSamples& wheel, const RailGrid& rail, const SidePose& pose,
+                                    double merge_gap_m, ContactRegions& out);
+void find_contact_regions(const WheelSamples& wheel, const RailGrid& rail, const SidePose& pose,
+                          double merge_gap_m, ContactRegions& out);
+
+}  // namespace vti::mbs
