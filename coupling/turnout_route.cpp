@@ -81,13 +81,14 @@ TurnoutRoute::TurnoutRoute(const fe::TurnoutLayout& layout, const fe::TurnoutGeo
   }
 
   static const std::array<std::array<std::vector<const char*>, 2>, 2> kRails = {{
-      {{{"plain_left", "stock_left", "closure_left", "plain_through_left", "check_left"},
+      {{{"plain_left", "stock_left", "closure_left", "plain_through_left", "check_left",
+         "switch_left"},
         {"plain_right", "stock_right", "switch_right", "closure_right", "wing_right", "nose",
          "nose_leg_through", "plain_through_right"}}},
       {{{"plain_left", "stock_left", "switch_left", "closure_diverging_left", "wing_left", "nose",
          "nose_leg_diverging", "plain_diverging_left"},
         {"plain_right", "stock_right", "closure_diverging_right", "plain_diverging_right",
-         "check_right"}}},
+         "check_right", "switch_right"}}},
   }};
   const auto& lists = kRails[route == TurnoutRouteName::through ? 0 : 1];
   for (int side = 0; side < 2; ++side) {
@@ -103,7 +104,8 @@ TurnoutRoute::TurnoutRoute(const fe::TurnoutLayout& layout, const fe::TurnoutGeo
       rr.layout_rail = li;
       rr.length_m = tr.centre.length_m();
       const std::string n = name;
-      if (n.rfind("switch_", 0) == 0) rr.kind = Kind::blade;
+      if (n.rfind("switch_", 0) == 0)
+        rr.kind = tr.open_throw_left_m != 0 ? Kind::open_blade : Kind::blade;
       if (n == "nose") rr.kind = Kind::nose;
       if (n.rfind("check_", 0) == 0) rr.kind = Kind::check;
       // Samples every 2 cm (and the ends): route s of the rail point and its lateral offset.
@@ -120,12 +122,17 @@ TurnoutRoute::TurnoutRoute(const fe::TurnoutLayout& layout, const fe::TurnoutGeo
         rr.s_route.push_back(s);
         rr.sigma.push_back(sigma);
         rr.eta.push_back(eta);
+        if (rr.kind == Kind::open_blade) {
+          const Vector2d c = tr.centre.point(sigma);  // closed: without the open shift
+          rr.eta_closed.push_back(out_sign *
+                                  (c - centre_.point(s)).dot(left_normal(centre_.heading_rad(s))));
+        }
       }
       names_[side].push_back(n);
       rails_[side].push_back(std::move(rr));
     }
     for (auto& rr : rails_[side])
-      if (rr.kind == Kind::blade) {
+      if (rr.kind == Kind::blade || rr.kind == Kind::open_blade) {
         const std::string stock = "stock_" + rr.name.substr(7);
         for (std::size_t k = 0; k < rails_[side].size(); ++k)
           if (rails_[side][k].name == stock) rr.stock = static_cast<int>(k);
@@ -185,13 +192,17 @@ ContactRailMap TurnoutRoute::rail_map(const fe::TrackModel& model) const {
   return map;
 }
 
-double TurnoutRoute::eta_at(const RouteRail& rr, double s) const {
-  const auto& S = rr.s_route;
-  if (s <= S.front()) return rr.eta.front();
-  if (s >= S.back()) return rr.eta.back();
+double TurnoutRoute::interpolate(const std::vector<double>& S, const std::vector<double>& v,
+                                 double s) {
+  if (s <= S.front()) return v.front();
+  if (s >= S.back()) return v.back();
   const auto i = static_cast<std::size_t>(std::upper_bound(S.begin(), S.end(), s) - S.begin());
   const double t = (s - S[i - 1]) / (S[i] - S[i - 1]);
-  return rr.eta[i - 1] + t * (rr.eta[i] - rr.eta[i - 1]);
+  return v[i - 1] + t * (v[i] - v[i - 1]);
+}
+
+double TurnoutRoute::eta_at(const RouteRail& rr, double s) const {
+  return interpolate(rr.s_route, rr.eta, s);
 }
 
 double TurnoutRoute::route_s_at_x(double x_m) const {
@@ -255,10 +266,23 @@ void TurnoutRoute::rails_near(int side, double s, RailsNearWheel& out) const {
         const double rise = (nominal_width_m_ - width) / (nominal_width_m_ - nose_tip_width_m_);
         lowering = settings_.nose_tip_lowering_m * std::clamp(rise, 0.0, 1.0);
       }
-      if (rr.kind == Kind::check) {
+      if (rr.kind == Kind::check || rr.kind == Kind::open_blade) {
         // Its check face (towards the wheel's flange back) e outside its beam axis (TURNOUT.md
         // 5); near the wheel when between the route's gauge line and window_inside_m inside.
-        const double check_face = axis + e_m_;
+        // The open blade's face is its back (field side): its head as wide as the closed gap
+        // to its stock rail (as the closed blade's, TURNOUT.md 8) outside its gauge face, its
+        // top lowered as the closed blade's.
+        double check_face = axis + e_m_, blade_lowering = 0, head_width = nominal_width_m_;
+        if (rr.kind == Kind::open_blade) {
+          const double closed = interpolate(rr.s_route, rr.eta_closed, s);
+          const double w = std::clamp(eta_at(rails[rr.stock], s) - closed, blade_tip_m_,
+                                      nominal_width_m_);
+          check_face = axis - e_m_ + w;
+          head_width = w;
+          const double rise = (settings_.blade_full_height_width_m - w) /
+                              (settings_.blade_full_height_width_m - blade_tip_m_);
+          blade_lowering = settings_.blade_tip_lowering_m * std::clamp(rise, 0.0, 1.0);
+        }
         if (check_face < G2 - settings_.window_inside_m || check_face > G2) continue;
         const std::size_t i = next();
         RailNearWheel& r = out.rails[i];
@@ -266,13 +290,13 @@ void TurnoutRoute::rails_near(int side, double s, RailsNearWheel& out) const {
         r.s_rail_m = std::clamp(sigma, 0.0, rr.length_m);
         r.can_touch = can_touch;
         r.axis_eta_m = axis;
-        r.head_width_m = nominal_width_m_;
-        r.lowering_m = 0;
+        r.head_width_m = head_width;
+        r.lowering_m = blade_lowering;
         mbs::RailPlacement& p = out.placements[i];
         p.profile = check_head_;
         p.cant_rad = 0;  // upright
         p.y_origin_m = check_face - check_face_from_origin_m_;
-        p.z_origin_m = check_origin_z_m_;
+        p.z_origin_m = check_origin_z_m_ - blade_lowering;
         p.face = mbs::RailFace::check;
         r.origin_from_axis_m = p.y_origin_m - axis;
         continue;

@@ -9,6 +9,8 @@
 //                     nose, nose_leg_diverging, plain_diverging_left
 //              right: plain_right, stock_right, closure_diverging_right, plain_diverging_right
 //              check: check_right (beside closure_diverging_right)
+//   and the open switch blade of each route (through: switch_left; diverging: switch_right),
+//   searched as a check face against the back of the wheel's flange (TURNOUT.md 8).
 // At a wheelset's route position s, rails_near() gives every rail of the side whose head lies
 // in the lateral window around the wheel: its own arc length s_rail (route s is not rail s off
 // the straight), where its head is across the route centre line, and its cross-section there
@@ -105,7 +107,7 @@ class TurnoutRoute {
   const fe::PlanPath& centre_line() const { return centre_; }
 
  private:
-  enum class Kind { head, blade, nose, check };
+  enum class Kind { head, blade, nose, check, open_blade };
   struct RouteRail {
     std::string name;
     int layout_rail = 0;
@@ -113,10 +115,13 @@ class TurnoutRoute {
     int stock = -1;                 // blade: its stock rail's index in the side's list
     double length_m = 0;
     std::vector<double> s_route, sigma, eta;  // samples along the rail, s_route increasing
+    // Open blade: its axis where it would lie closed (its head width is the closed gap).
+    std::vector<double> eta_closed;
   };
   void place(RailNearWheel& r, mbs::RailPlacement& p, double eta_face, double width,
              double lowering) const;
   double eta_at(const RouteRail& rr, double s) const;
+  static double interpolate(const std::vector<double>& S, const std::vector<double>& v, double s);
 
   TurnoutRouteName route_;
   TurnoutSectionSettings settings_;

@@ -105,7 +105,10 @@ CoupledSettings read_coupled_settings(const Scenario& s, const RunOptions* optio
     c.window = {{"name", s.text("window.name")},
                 {"from_m", s.number("window.from_m")},
                 {"to_m", s.number("window.to_m")},
-                {"leading_wheelset_start_m", s.number("window.start_m")},
+                // Where the vehicle does start: a --set vehicle.start_position_m after
+                // --window moves it from the window's own start (window.start_m).
+                {"window_start_m", s.number("window.start_m")},
+                {"leading_wheelset_start_m", c.schedule.start_position_m},
                 {"last_wheelset_end_m", s.number("window.end_m")}};
   }
   check_step_count(s, c.coupler.end_time_s, c.schedule.zones.smallest_dt_s(), "coupling.dt_s");

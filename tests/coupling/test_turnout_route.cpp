@@ -4,6 +4,7 @@
 // rails carrying its static load).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "coupling/turnout_route.hpp"
@@ -84,9 +85,85 @@ TEST(TurnoutRoute, ThroughRouteRailsArcLengthsAndBladeWidth) {
   // the width is the V's across its bisector, the route's section cuts it at α/2 (0.06 % wider).
   EXPECT_NEAR(nose->head_width_m, 0.010 + 2 * nose->s_rail_m * std::tan(a / 2), 1e-9);
   EXPECT_NEAR(nose->axis_eta_m - 0.5 * nose->head_width_m, 0.7175, 2e-5);
-  // The open curved blade is on neither list of the through route.
+  // The open curved blade is on the left wheel's list only (searched against its flange back).
+  EXPECT_EQ(std::count(route.rail_names(0).begin(), route.rail_names(0).end(), "switch_left"), 1);
+  EXPECT_EQ(std::count(route.rail_names(1).begin(), route.rail_names(1).end(), "switch_left"), 0);
+}
+
+TEST(TurnoutRoute, OpenBladeIsSearchedAndCarriesNothingAtNormalGauge) {
+  // Through route: the curved blade (switch_left) stands open, its back at least 58 mm from
+  // stock_left's gauge face (TURNOUT.md 3: min 58.3 mm, the open flangeway). Where that gap is
+  // below the 70 mm window it is searched as a check face against the back of the left
+  // wheel's flange, which lies 717.5 − 680 = 37.5 mm inside the gauge line (S1002 wheelset,
+  // flange backs 1360 mm apart): about 21 mm of play, more than the wheelset's flange play.
+  Fixture f;
+  const TurnoutRoute route(f.layout, f.params.geometry, TurnoutRouteName::through);
+  const auto& F = f.layout.figures;
+  mbs::WheelsetContactSetup setup;
+  setup.wheel_profile = mbs::s1002_wheel_profile();
   for (int side = 0; side < 2; ++side)
-    for (const auto& n : route.rail_names(side)) EXPECT_NE(n, "switch_left");
+    setup.rails[side].push_back(mbs::RailPlacement::at_gauge(mbs::rail_60e1_profile(), 0.025, 1.435));
+  const mbs::WheelsetContactModel model(setup);
+  // The open blade's back across the route: the smallest gap to the gauge line and where.
+  double min_gap = 1, x_min = 0, searched_from = -1, searched_to = -1;
+  RailsNearWheel near[2];
+  for (double x = F.x_blade_tip_left_m + 0.005; x < F.x_blade_tip_left_m + 7.5; x += 0.01) {
+    route.rails_near(0, x, near[0]);
+    const auto* blade = find(near[0], route, 0, "switch_left");
+    if (!blade) continue;
+    const std::size_t k = static_cast<std::size_t>(blade - near[0].rails.data());
+    ASSERT_LT(k, near[0].touching);
+    EXPECT_EQ(near[0].placements[k].face, mbs::RailFace::check);
+    if (searched_from < 0) searched_from = x;
+    searched_to = x;
+    // Its back: the head width outside its gauge face (e inside its axis), against the
+    // straight stock_left's gauge face at 717.5 mm.
+    const double gap = 0.7175 - (blade->axis_eta_m - 0.0325 + blade->head_width_m);
+    if (gap < min_gap) {
+      min_gap = gap;
+      x_min = x;
+    }
+  }
+  std::printf("open switch_left searched from x = %.2f to %.2f m; smallest gap to the gauge "
+              "line %.1f mm at x = %.2f m\n", searched_from, searched_to, min_gap * 1e3, x_min);
+  ASSERT_GT(searched_from, 0) << "the open blade is never searched";
+  // The open flangeway of the layout (TURNOUT.md 3): 58.3 mm; tolerance 0.3 mm, the 1 cm scan.
+  EXPECT_NEAR(min_gap, 0.0583, 3e-4);
+  // There, the wheelset centred and shifted towards the right rail (its flange play at the
+  // gauge: 1435 − 1426 (S1002 flange faces) = 9 mm; up to 10 mm): the open blade carries
+  // nothing, the left wheel's back of flange stays clear of it.
+  route.rails_near(0, x_min, near[0]);
+  route.rails_near(1, x_min, near[1]);
+  const auto* blade = find(near[0], route, 0, "switch_left");
+  ASSERT_NE(blade, nullptr);
+  const std::size_t k = static_cast<std::size_t>(blade - near[0].rails.data());
+  const std::array<std::span<const mbs::RailPlacement>, 2> rails{
+      std::span<const mbs::RailPlacement>(near[0].placements.data(), near[0].touching),
+      std::span<const mbs::RailPlacement>(near[1].placements.data(), near[1].touching)};
+  mbs::WheelsetKinematics kin;
+  kin.speed_mps = 1.0;
+  kin.spin_rad_s = 1.0 / 0.46;
+  kin.z_m = -1e-4;
+  for (double shift = 0; shift <= 10e-3 + 1e-12; shift += 1e-3) {
+    kin.y_m = -shift;
+    const auto r = model.evaluate(kin, {}, rails);
+    EXPECT_EQ(r.wheel[0].force_on_each_rail_N[k].norm(), 0.0) << "shift " << shift;
+  }
+  // Shifted far enough, the flange back does meet it: the face is real, not out of reach.
+  double first_touch = 0;
+  for (double shift = 0.010; shift <= 0.030 + 1e-12; shift += 2e-4) {
+    kin.y_m = -shift;
+    if (model.evaluate(kin, {}, rails).wheel[0].force_on_each_rail_N[k].norm() > 0) {
+      first_touch = shift;
+      break;
+    }
+  }
+  std::printf("the left flange back first touches the open blade at a shift of %.1f mm\n",
+              first_touch * 1e3);
+  // 58.3 − 37.5 = 20.8 mm where the flange back is vertical, a little more on its fillet:
+  // measured 21.2 mm (0.2 mm steps).
+  EXPECT_GT(first_touch, 0.0205);
+  EXPECT_LT(first_touch, 0.0225);
 }
 
 TEST(TurnoutRoute, DivergingRouteRailArcLengthIsNotRouteArcLength) {
