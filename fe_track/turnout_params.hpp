@@ -45,12 +45,16 @@ struct TurnoutGeometryParams {
 };
 
 struct TurnoutMeshParams {
-  double element_length_m = 0.12;         // away from the fine zones (as tangent_track_fine)
+  // Away from the fine zones, at most (8 elements of 0.075 m per 0.6 m span): the model keeps
+  // the paper's size (21,740 dofs) with fine elements only at the tips (TURNOUT.md 7).
+  double element_length_m = 0.085;
   double fine_element_length_m = 0.013;   // docs/PHYSICS.md 1.1: ≈1.3 cm reproduces Table 3's Δt
-  // Fine zones: ± this around every rail seat in the switch and crossing panels ...
-  double seat_halfwidth_m = 0.065;  // 5 fine elements of 1.3 cm
-  // ... and this length from each blade tip and from the nose tip.
-  double tip_length_m = 0.3;
+  // Fine zones: ± this around every rail seat in the switch and crossing panels (0: none, the
+  // default; 0.065 m was the earlier mesh: its 1,200 fine nodes under the wheels' path took
+  // the mass scaling's whole cap each, TURNOUT.md 7) ...
+  double seat_halfwidth_m = 0;
+  // ... and this length from each blade tip and from the nose tip, where the section changes.
+  double tip_length_m = 0.052;  // 4 fine elements of 1.3 cm: enough to set the unscaled step
   double bearer_element_length_m = 0.3;   // bearer beams: at most this long between seats
   // Seats on one bearer closer than this share one bearer node (a switch rail beside its stock
   // rail), so no bearer element is shorter than this.

@@ -143,6 +143,9 @@ StudyRun read_study_run(const std::filesystem::path& dir) {
   r.max_added_mass_kg = number_at(j, base / "max_added_mass_kg", report_file, 0.0);
   r.added_mass_kg = number_at(j, base / "added_mass_kg", report_file, 0.0);
   r.scaled_nodes = static_cast<long>(number_at(j, base / "scaled_nodes", report_file, 0.0));
+  if (const auto sub = j.value(base / "subcycling", nlohmann::json());
+      sub.is_object() && sub.contains("classes") && sub["classes"].is_array())
+    r.subcycling_classes = static_cast<int>(sub["classes"].size());
   r.gapped_supports = static_cast<long>(number_at(j, base / "gapped_supports", report_file, 0.0));
   // The stretch the figures and differences look at: the run's zone of interest, else its
   // window's (route positions of a wheel).

@@ -55,6 +55,7 @@ struct StudyRun {
   double max_added_mass_kg = 0;    // m_c (0: no mass scaling)
   double added_mass_kg = 0;
   long scaled_nodes = 0;
+  int subcycling_classes = 0;      // > 0: the explicit track ran multi-rate (report subcycling)
   long gapped_supports = 0;        // > 0: a nonlinear track (voided sleepers)
   RouteZone zone;                  // report.zone_of_interest, else the window's stretch
   std::map<std::string, RouteZone> windows;  // report.windows: every window of the scenario

@@ -118,8 +118,9 @@ std::vector<StudyRow> study_rows(const Study& s) {
   const StudyRun* impl = s.implicit_inprocess ? &s.runs[*s.implicit_inprocess] : nullptr;
   std::vector<StudyRow> rows;
   for (const StudyRun& r : s.runs) {
-    StudyRow row{r.name, r.role, r.mode, r.track_solver, r.max_added_mass_kg, r.dt_s, r.cpu_s,
-                 r.wall_s, std_ref.cpu_s / r.cpu_s, std::nullopt, {}};
+    StudyRow row{r.name,  r.role,  r.mode, r.track_solver, r.max_added_mass_kg,
+                 r.dt_s,  r.cpu_s,  r.wall_s, r.subcycling_classes > 0, std_ref.cpu_s / r.cpu_s,
+                 std::nullopt, {}};
     if (impl) row.speedup_vs_implicit_inprocess = impl->cpu_s / r.cpu_s;
     row.difference = difference_to_reference(r, std_ref, s.zone);
     rows.push_back(row);
@@ -134,6 +135,7 @@ nlohmann::json study_table_json(const Study& s, const MachineInfo& m) {
                     {"mode", r.mode},
                     {"track_solver", r.track_solver},
                     {"max_added_mass_kg", r.max_added_mass_kg},
+                    {"subcycling", r.subcycled},
                     {"dt_s", r.dt_s},
                     {"cpu_s", r.cpu_s},
                     {"wall_s", r.wall_s},
@@ -175,7 +177,11 @@ std::vector<TextTable> study_text_tables(const Study& s) {
     const StudyRow& row = rows[i];
     const StudyRun& r = s.runs[i];
     if (row.role == StudyRole::new_approach) {
-      t3.rows.push_back({row.name, fmt::format("{:g}", r.max_added_mass_kg), microseconds(r.dt_s),
+      const std::string mc =
+          row.subcycled ? fmt::format("{:g}, subcycled ({} classes)", r.max_added_mass_kg,
+                                      r.subcycling_classes)
+                        : fmt::format("{:g}", r.max_added_mass_kg);
+      t3.rows.push_back({row.name, mc, microseconds(r.dt_s),
                          fmt::format("{:.4g}", r.added_mass_kg), std::to_string(r.scaled_nodes),
                          seconds(row.cpu_s), ratio(row.speedup_vs_standard),
                          ratio(row.speedup_vs_implicit_inprocess),
@@ -220,6 +226,11 @@ std::vector<TextTable> study_text_tables(const Study& s) {
                   zone),
       "CPU_ref / CPU: the reference's CPU time over this run's (> 1: faster); CPU as in "
       "Table 2."};
+  if (std::any_of(rows.begin(), rows.end(), [](const StudyRow& r) { return r.subcycled; }))
+    t3.notes.push_back(
+        "subcycled: no mass scaling; the explicit track is multi-rate (nodal-partition "
+        "subcycling, docs/PHYSICS.md 1.1): each dof advances at the step of its class, "
+        "h0·2^k, and Δt is the largest class's step.");
   return {t2, t3};
 }
 

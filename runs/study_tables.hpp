@@ -52,6 +52,7 @@ struct StudyRow {
   StudyRole role;
   std::string mode, track_solver;
   double max_added_mass_kg, dt_s, cpu_s, wall_s;
+  bool subcycled;  // the explicit track multi-rate (then dt_s is its major step)
   double speedup_vs_standard;
   std::optional<double> speedup_vs_implicit_inprocess;
   RunDifference difference;  // to the standard reference (zero for itself)

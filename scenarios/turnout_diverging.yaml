@@ -49,9 +49,9 @@ track:
   run_in_m: 10.0
   run_out_m: 10.0
   mesh:
-    element_length_m: 0.12
+    element_length_m: 0.085        # at most: 8 per 0.6 m span; the paper's 21,740 dofs within 5 %
     fine_element_length_m: 0.013   # docs/PHYSICS.md 1.1: the paper's Table 3 column within 10 %
-    seat_halfwidth_m: 0.065        # 5 fine elements each side of a seat (switch, crossing panels)
-    tip_length_m: 0.3              # fine from the blade tips and the nose tip
+    seat_halfwidth_m: 0            # no fine zones at the seats (TURNOUT.md 7: mass scaling)
+    tip_length_m: 0.052            # 4 elements of 1.3 cm from the blade tips and the nose tip (TURNOUT.md 7)
   subgrade:
     enabled: false

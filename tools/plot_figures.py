@@ -100,7 +100,10 @@ def plot_series(study_dir, spec):
 
 
 def plot_speedup_error(study_dir, spec, table):
-    rows = [r for r in table["rows"] if r["track_solver"] == "explicit"]
+    explicit = [r for r in table["rows"] if r["track_solver"] == "explicit"]
+    # Subcycled runs (unscaled, multi-rate) are not on the m_c axis: drawn as stars at 0.
+    subcycled = [r for r in explicit if r.get("subcycling")]
+    rows = [r for r in explicit if not r.get("subcycling")]
     rows.sort(key=lambda r: r["max_added_mass_kg"])
     mc = [r["max_added_mass_kg"] for r in rows]
     fig, (ax_s, ax_e) = plt.subplots(1, 2, figsize=(10, 4))
@@ -114,6 +117,11 @@ def plot_speedup_error(study_dir, spec, table):
                   label="paper, Table 3 (CPU_ref / CPU)")
         ax_e.plot(paper["max_added_mass_kg"], paper["max_rel_displacement_diff_pct"], "D",
                   color="grey", label="paper, Table 3 (max rel. displacement)")
+    for r in subcycled:
+        ax_s.plot([0], [r["speedup_vs_standard"]], "*", markersize=12, color="tab:green",
+                  label="unscaled, subcycled (CPU_standard / CPU)")
+        ax_e.plot([0], [r["max_rel_displacement_diff_pct"]], "*", markersize=12,
+                  color="tab:green", label="unscaled, subcycled (rail displacement)")
     ax_s.set_xlabel("m_c, largest added mass per node (kg)")
     ax_s.set_ylabel("speed-up (CPU time ratio)")
     ax_s.legend(fontsize="small")

@@ -23,7 +23,8 @@ const std::string kScenario = VTI_SOURCE_DIR "/scenarios/turnout_through.yaml";
 // scaling per window (200 kg: explicit step 24 µs; 20 kg: 11 µs), the vehicle and contact every 10 µs (at 5 km/h a
 // coarser step lets the saturated creep forces chatter), outputs every 1 ms.
 const std::string kCoarse =
-    " --quiet --mode new --set speed_kmh=5 --set track.mesh.fine_element_length_m=0.12"
+    " --quiet --mode new --set speed_kmh=5 --set track.mesh.element_length_m=0.12"
+    " --set track.mesh.fine_element_length_m=0.12"
     " --set track.mesh.seat_halfwidth_m=0 --set track.mesh.tip_length_m=0"
     " --set coupling.dt_s=1e-5 --set output.wheels_interval_s=1e-3";
 

@@ -121,7 +121,8 @@ TEST(StudyTables, SpeedUpsAndDifferencesFromKnownRuns) {
   EXPECT_EQ(mc50["track_solver"], "explicit");
   EXPECT_EQ(mc50["max_added_mass_kg"], 50.0);
   EXPECT_EQ(mc50["dt_s"], 2e-6);
-  EXPECT_EQ(mc50.size(), 11u);  // exactly the keys
+  EXPECT_EQ(mc50["subcycling"], false);
+  EXPECT_EQ(mc50.size(), 12u);  // the eleven keys and `subcycling`
 
   const auto tables = study_text_tables(study);
   ASSERT_EQ(tables.size(), 2u);
@@ -133,6 +134,36 @@ TEST(StudyTables, SpeedUpsAndDifferencesFromKnownRuns) {
   EXPECT_NE(md.find("Table 3"), std::string::npos);
   EXPECT_NE(md.find("wheel positions 30 .. 30.05 m"), std::string::npos);  // the zone, defined
   EXPECT_NE(md.find("divided by the largest |dz_standard|"), std::string::npos);
+}
+
+// A subcycled run (report track.subcycling with its classes) is its own row of Table 3, named
+// as such, and flagged in table.json so the figure keeps it off the m_c axis.
+TEST(StudyTables, SubcycledRunIsMarkedInTable3AndTableJson) {
+  vti::test::TempDir root("study_subcycled");
+  const auto ref = reference_rows();
+  std::vector<StudyRun> runs;
+  runs.push_back(read_study_run(make_run(root.path, "standard", "implicit", 60, 40, 0, ref)));
+  const auto sub = make_run(root.path, "new-subcycled", "explicit", 8, 0, 0, ref);
+  {
+    nlohmann::json r = nlohmann::json::parse(std::ifstream(sub / "report.json"));
+    r["track"]["subcycling"] = {{"classes", nlohmann::json::array({{{"class", 0}}, {{"class", 1}},
+                                                                   {{"class", 2}}})}};
+    std::ofstream(sub / "report.json") << r.dump(2);
+  }
+  runs.push_back(read_study_run(sub));
+  runs.push_back(read_study_run(make_run(root.path, "new-mc0", "explicit", 10, 0, 0, ref)));
+  EXPECT_EQ(runs[1].subcycling_classes, 3);
+  EXPECT_EQ(runs[2].subcycling_classes, 0);
+  const Study study = make_study(std::move(runs));
+  const nlohmann::json table = study_table_json(study, {"a CPU", 2, "abc1234"});
+  EXPECT_EQ(table["rows"][1]["subcycling"], true);
+  EXPECT_EQ(table["rows"][2]["subcycling"], false);
+  EXPECT_NEAR(table["rows"][1]["speedup_vs_standard"].get<double>(), 12.5, 1e-12);
+  const auto tables = study_text_tables(study);
+  ASSERT_EQ(tables[1].rows.size(), 2u);
+  EXPECT_EQ(tables[1].rows[0][1], "0, subcycled (3 classes)");
+  EXPECT_EQ(tables[1].rows[1][1], "0");
+  EXPECT_NE(to_markdown(tables).find("largest class's step"), std::string::npos);
 }
 
 TEST(StudyTables, RefusesRunsOfAnotherCaseOrWindowAndAStudyWithoutStandard) {

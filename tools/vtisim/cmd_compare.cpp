@@ -35,6 +35,7 @@ struct CompareArgs {
   int jobs = 1;
   bool quiet = false;
   bool no_figures = false;
+  bool subcycled = false;  // also the unscaled, subcycled new approach (row new-subcycled)
 };
 
 vti::runs::StudyOutputOptions output_options(const CompareArgs& a) {
@@ -73,7 +74,7 @@ struct PlannedRun {
 
 // The runs of a study on this scenario.
 std::vector<PlannedRun> plan_runs(const vti::scenario::Scenario& s,
-                                  const std::vector<double>& mass_scaling) {
+                                  const std::vector<double>& mass_scaling, bool subcycled) {
   const bool rigid = s.has("track.type") && s.text("track.type") == "rigid";
   if (rigid)
     throw std::runtime_error(s.display_name() + ": track.type is rigid; a method comparison "
@@ -89,6 +90,10 @@ std::vector<PlannedRun> plan_runs(const vti::scenario::Scenario& s,
       runs.push_back({"new-mc" + mc_text(m),
                       {"--mode", "new", "--set",
                        "solver.mass_scaling.max_added_mass_kg=" + mc_text(m)}});
+    if (subcycled)
+      runs.push_back({"new-subcycled",
+                      {"--mode", "new", "--set", "solver.mass_scaling.max_added_mass_kg=0",
+                       "--set", "solver.explicit.subcycling=true"}});
   } else {
     runs.push_back({"standard", {"--set", "solver.method=implicit"}});
     runs.push_back({"implicit-inprocess", {"--set", "solver.method=newmark"}});
@@ -96,6 +101,11 @@ std::vector<PlannedRun> plan_runs(const vti::scenario::Scenario& s,
       runs.push_back({"new-mc" + mc_text(m),
                       {"--set", "solver.method=explicit", "--set",
                        "solver.mass_scaling.max_added_mass_kg=" + mc_text(m)}});
+    if (subcycled)
+      runs.push_back({"new-subcycled",
+                      {"--set", "solver.method=explicit", "--set",
+                       "solver.mass_scaling.max_added_mass_kg=0", "--set",
+                       "solver.explicit.subcycling=true"}});
   }
   return runs;
 }
@@ -131,7 +141,8 @@ int run_study(const CompareArgs& a) {
   const vti::runs::StudyOutputOptions options = output_options(a);
   const auto scenario = a.scenario.load();
   check_window(scenario, a.window);
-  const std::vector<PlannedRun> plan = plan_runs(scenario, parse_mass_scaling(a.mass_scaling));
+  const std::vector<PlannedRun> plan =
+      plan_runs(scenario, parse_mass_scaling(a.mass_scaling), a.subcycled);
   std::filesystem::create_directories(a.out / "runs");
   // An older study's outputs must not pass for this one's if a run fails.
   for (const char* old : {"index.html", "table.md", "table.json", "figures.json"}) {
@@ -198,6 +209,10 @@ const CommandRegistration reg{CommandSpec{
       cmd.add_option("--mass-scaling", a->mass_scaling,
                      "Comma-separated m_c values (kg) of the new approach's runs; 0 = unscaled")
           ->capture_default_str();
+      cmd.add_flag("--subcycled", a->subcycled,
+                   "Also run the new approach unscaled with multi-rate subcycling "
+                   "(solver.explicit.subcycling, docs/PHYSICS.md 1.1): the unscaled physics at "
+                   "a cost near the scaled runs'");
       cmd.add_option("--out", a->out, "Output folder of the study (runs in OUT/runs/NAME)")
           ->required();
       cmd.add_option("--jobs", a->jobs,
