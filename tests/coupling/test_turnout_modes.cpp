@@ -26,7 +26,8 @@ using vti::test::run_vtisim;
 using vti::test::TempDir;
 
 const std::string kCut =
-    " --quiet --window crossing --set track.mesh.fine_element_length_m=0.12"
+    " --quiet --window crossing --set track.mesh.element_length_m=0.12"
+    " --set track.mesh.fine_element_length_m=0.12"
     " --set track.mesh.seat_halfwidth_m=0 --set track.mesh.tip_length_m=0"
     " --set solver.mass_scaling.max_added_mass_kg=0 --set vehicle.start_position_m=41.62";
 
