@@ -7,9 +7,12 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "coupling/input_error.hpp"
 
@@ -145,6 +148,114 @@ CheckpointHeader CheckpointDir::read_manifest(const CheckpointIdentity& expected
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("--resume: {} is not a checkpoint manifest: {}", file.string(),
                                  e.what()));
+  }
+}
+
+namespace {
+
+// The step of a part file step_N.PART.bin, or -1 if `name` is not one of `part`.
+std::int64_t part_step(const std::string& name, const std::string& part) {
+  const std::string tail = "." + part + ".bin";
+  if (name.size() <= 5 + tail.size() || name.rfind("step_", 0) != 0 ||
+      name.compare(name.size() - tail.size(), tail.size(), tail) != 0)
+    return -1;
+  const std::string digits = name.substr(5, name.size() - 5 - tail.size());
+  if (digits.empty() || digits.size() > 18 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
+    return -1;
+  return std::stoll(digits);
+}
+
+}  // namespace
+
+CheckpointHeader CheckpointDir::find_resumable(const CheckpointIdentity& expected,
+                                               const std::vector<std::string>& parts) const {
+  if (std::filesystem::exists(dir_ / "manifest.json") || parts.size() < 2)
+    return read_manifest(expected);
+  // The steps of each part in the folder.
+  std::vector<std::set<std::int64_t>> steps(parts.size());
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir_, ec))
+    for (std::size_t p = 0; p < parts.size(); ++p)
+      if (const std::int64_t n = part_step(e.path().filename().string(), parts[p]); n >= 0)
+        steps[p].insert(n);
+  std::optional<std::int64_t> common;
+  for (auto it = steps[0].rbegin(); it != steps[0].rend() && !common; ++it) {
+    bool all = true;
+    for (std::size_t p = 1; p < parts.size(); ++p) all = all && steps[p].count(*it) > 0;
+    if (all) common = *it;
+  }
+  if (!common) {
+    std::string have, missing;
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      if (steps[p].empty())
+        missing += fmt::format("{}no {} part (step_*.{}.bin)", missing.empty() ? "" : ", ",
+                               parts[p], parts[p]);
+      else
+        have += fmt::format("{}the {} part of step {} ({})", have.empty() ? "" : ", ", parts[p],
+                            *steps[p].rbegin(),
+                            part_file(*steps[p].rbegin(), parts[p]).filename().string());
+    }
+    if (have.empty()) return read_manifest(expected);  // no checkpoint at all
+    throw InputError(fmt::format(
+        "--resume: '{}' holds no complete checkpoint: it has {}, but {}. In a two-host run "
+        "each process writes its own part into its own OUT/checkpoint/: copy the other host's "
+        "OUT/checkpoint/step_*.bin files into this folder (and this host's into the other's), "
+        "then start both processes again with --resume (README, \"The standard approach on two "
+        "machines\")",
+        dir_.string(), have,
+        missing.empty() ? "no step with every part (" + fmt::format("{}", fmt::join(parts, ", ")) + ")"
+                        : missing));
+  }
+  // The parts' own headers give the time and must be of this scenario and mode.
+  CheckpointHeader h;
+  for (const std::string& part : parts) {
+    const auto file = part_file(*common, part);
+    const std::string bytes = slurp(file);
+    if (bytes.size() < sizeof kMagic || bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
+      throw InputError(fmt::format("--resume: {} is not a vtisim checkpoint", file.string()));
+    state_io::StateReader in(std::string_view(bytes).substr(sizeof kMagic),
+                             "checkpoint " + file.string());
+    int version = 0;
+    CheckpointHeader got;
+    std::string got_part;
+    try {
+      in.get("format_version", version);
+      in.get("scenario_hash", got.id.scenario_hash);
+      in.get("mode", got.id.mode);
+      in.get("part", got_part);
+      in.get("step", got.step);
+      in.get("time_s", got.time_s);
+    } catch (const state_io::StateError& e) {
+      throw InputError(std::string("--resume: ") + e.what());
+    }
+    if (version != kCheckpointFormatVersion)
+      throw InputError(fmt::format("--resume: checkpoint {} has format version {}, this vtisim "
+                                   "reads version {}: resume it with the vtisim that wrote it",
+                                   file.string(), version, kCheckpointFormatVersion));
+    if (got.id.scenario_hash != expected.scenario_hash)
+      throw InputError(fmt::format("--resume: checkpoint {} is of scenario hash {}, this run's "
+                                   "scenario (file and --set) has hash {}: another scenario",
+                                   file.string(), got.id.scenario_hash, expected.scenario_hash));
+    if (got.id.mode != expected.mode)
+      throw InputError(fmt::format("--resume: checkpoint {} is of mode {}, this run is mode {}",
+                                   file.string(), got.id.mode, expected.mode));
+    if (part == parts.front()) h = got;
+    if (got.step != *common || got_part != part || got.time_s != h.time_s)
+      throw InputError(fmt::format("--resume: {} holds part {} of step {} at t = {} s, expected "
+                                   "part {} of step {} at t = {} s",
+                                   file.string(), got_part, got.step, got.time_s, part, *common,
+                                   h.time_s));
+  }
+  return h;
+}
+
+void CheckpointDir::remove_parts_before(const std::string& part,
+                                        std::int64_t oldest_kept_step) const {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir_, ec)) {
+    const std::int64_t n = part_step(e.path().filename().string(), part);
+    if (n >= 0 && n < oldest_kept_step) std::filesystem::remove(e.path(), ec);
   }
 }
 

@@ -64,6 +64,17 @@ class CheckpointDir {
   // if it was written by another format version, another scenario or another mode than
   // `expected` (both values named).
   CheckpointHeader read_manifest(const CheckpointIdentity& expected) const;
+  // The checkpoint to resume from for a run whose checkpoints have `parts`: the manifest's
+  // (read_manifest) if there is one. Without a manifest but with every part of some step in
+  // the folder (a two-host run, whose processes write into their own folders and so never a
+  // manifest, once each host's parts are copied to the other: README, "The standard approach
+  // on two machines"), the newest such step, its parts' headers checked against `expected`.
+  // Throws InputError naming the part that is missing when only some are there.
+  CheckpointHeader find_resumable(const CheckpointIdentity& expected,
+                                  const std::vector<std::string>& parts) const;
+  // Removes this folder's files of part `part` older than `oldest_kept_step` (a process that
+  // writes no manifest keeps its last two checkpoints this way).
+  void remove_parts_before(const std::string& part, std::int64_t oldest_kept_step) const;
   // A part of the checkpoint `header`, its header checked against it; the returned bytes
   // hold the state records (read them with state_reader()).
   std::string read_part(const CheckpointHeader& header, const std::string& part) const;

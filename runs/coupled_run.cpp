@@ -235,12 +235,13 @@ class RunCheckpoints {
   RunCheckpoints(const Scenario& s, const CoupledSettings& c, const std::filesystem::path& out_dir,
                  const CheckpointOptions& options, bool writes_run_record)
       : dir_(out_dir), options_(options), id_{s.hash_hex(), checkpoint_mode(c)} {
-    if (options_.active() && c.vtk_interval_s > 0)
-      s.fail("output.vtk_interval_s",
-             "0 in a checkpointed run (--checkpoint-interval-s, --resume): the ParaView series "
-             "is not part of a checkpoint yet");
     if (options_.resume) {
-      resumed_ = dir_.read_manifest(id_);
+      // Over DDS each process writes its own part; on two hosts into two folders, which
+      // then have no manifest (find_resumable).
+      const bool two_parts =
+          c.approach == Approach::standard_implicit && c.transport == Transport::dds;
+      resumed_ = dir_.find_resumable(id_, two_parts ? std::vector<std::string>{"vehicle", "track"}
+                                                    : std::vector<std::string>{"whole"});
       resuming_ = true;
     } else if (options_.interval_s > 0 && writes_run_record) {
       std::error_code ec;
@@ -259,6 +260,13 @@ class RunCheckpoints {
   void write(const std::string& part, std::int64_t step, double t,
              const state_io::StateWriter& w) const {
     dir_.write_part({id_, step, t}, part, w);
+  }
+  // A process that writes its part but no manifest (the track process; the vehicle process
+  // on another host than the track's) keeps its last two parts: the other process has
+  // written at least the older one of them (the two are one coupling step apart at most).
+  void keep_last_two(const std::string& part, std::int64_t step) {
+    if (previous_own_step_ >= 0) dir_.remove_parts_before(part, previous_own_step_);
+    previous_own_step_ = step;
   }
   void commit(std::int64_t step, double t, const std::vector<std::string>& parts) {
     dir_.commit({id_, step, t}, parts);
@@ -296,6 +304,7 @@ class RunCheckpoints {
   CheckpointHeader resumed_;
   bool resuming_ = false;
   int written_ = 0;
+  std::int64_t previous_own_step_ = -1;
 };
 
 int run_in_one_process(const Scenario& s, const CoupledSettings& c, const RunOptions& options) {
@@ -323,12 +332,16 @@ int run_in_one_process(const Scenario& s, const CoupledSettings& c, const RunOpt
   TrackServer server(channel.track(), track, schedule, times);
   channel.connect_track([&server] { server.serve_one(); });
   RunObserver run_observer(recorder, progress);
-  std::optional<TrackVtkSeries> vtk;
-  if (c.vtk_interval_s > 0) vtk.emplace(model, options.out_dir, c.vtk_interval_s);
-  TrackVtkObserver observer(run_observer, track, vtk ? &*vtk : nullptr);
-  // Checkpoints (docs/CHECKPOINT.md): one part, `whole`, with the vehicle, the track and the
-  // output rows.
+  // Checkpoints (docs/CHECKPOINT.md): one part, `whole`, with the vehicle, the track, the
+  // output rows and the ParaView series' position.
   RunCheckpoints ckpt(s, c, options.out_dir, options.checkpoint, true);
+  std::optional<TrackVtkSeries> vtk;
+  if (c.vtk_interval_s > 0)
+    vtk.emplace(model, options.out_dir, c.vtk_interval_s,
+                ckpt.resuming() ? TrackVtkSeries::Start::resumed : TrackVtkSeries::Start::fresh);
+  // The ParaView file of a step is written before that step's checkpoint (the observer
+  // below wraps this one), so a checkpoint's series includes its own step.
+  TrackVtkObserver observer(run_observer, track, vtk ? &*vtk : nullptr);
   CheckpointObserver ck_observer(
       observer, options.checkpoint.interval_s, ckpt.start_time_s(),
       [&](std::int64_t step, double t) {
@@ -336,6 +349,7 @@ int run_in_one_process(const Scenario& s, const CoupledSettings& c, const RunOpt
         vehicle.write_state(w);
         track.write_state(w);
         recorder.write_state(w);
+        if (vtk) vtk->write_state(w);
         ckpt.write("whole", step, t, w);
         ckpt.commit(step, t, {"whole"});
       },
@@ -347,6 +361,7 @@ int run_in_one_process(const Scenario& s, const CoupledSettings& c, const RunOpt
       vehicle.read_state(in);
       track.read_state(in);
       recorder.read_state(in);
+      if (vtk) vtk->read_state(in);
     });
     channel.resume_at(ckpt.resumed_step());
     server.resume_at(ckpt.resumed_step() + 1);
@@ -473,12 +488,13 @@ int run_mbs_process(const Scenario& s, const PeerProcessOptions& options) {
   PhaseTimes times;
   WheelRecorder recorder(c.wheels_interval_s, c.zone);
   ProgressLine progress(c.coupler.end_time_s, options.quiet);
+  // Checkpoints: the vehicle's part (vehicle and output rows) after the track has written its
+  // own for the same step (before answering it), then the manifest. A resume is checked
+  // before the peer is waited for.
+  RunCheckpoints ckpt(s, c, options.out_dir, options.checkpoint, false);
   DdsVehicleEndpoint endpoint(dds, {s.hash_hex(), c.schedule.zones.base_dt_s()});
   DdsExchange& exchange = endpoint.exchange();
   RunObserver observer(recorder, progress);
-  // Checkpoints: the vehicle's part (vehicle and output rows) after the track has written its
-  // own for the same step (before answering it), then the manifest.
-  RunCheckpoints ckpt(s, c, options.out_dir, options.checkpoint, false);
   bool warned = false;
   CheckpointObserver ck_observer(
       observer, options.checkpoint.interval_s, ckpt.start_time_s(),
@@ -489,12 +505,18 @@ int run_mbs_process(const Scenario& s, const PeerProcessOptions& options) {
         ckpt.write("vehicle", step, t, w);
         if (ckpt.has_part(step, "track")) {
           ckpt.commit(step, t, {"vehicle", "track"});
-        } else if (!warned) {
-          warned = true;
-          std::fprintf(stderr,
-                       "vtisim mbs: no track part of the checkpoint after step %lld in %s (the "
-                       "track process writes into another folder?): checkpoints incomplete\n",
-                       static_cast<long long>(step), options.out_dir.c_str());
+        } else {
+          ckpt.keep_last_two("vehicle", step);
+          if (!warned) {
+            warned = true;
+            std::fprintf(stderr,
+                         "vtisim mbs: no track part of the checkpoint after step %lld in %s: the "
+                         "track process writes into another folder (another host?), so this "
+                         "folder gets only the vehicle's parts and no manifest; to resume, copy "
+                         "each host's OUT/checkpoint/step_*.bin to the other (README, two "
+                         "machines)\n",
+                         static_cast<long long>(step), options.out_dir.c_str());
+          }
         }
       },
       options.checkpoint.interrupt_after);
@@ -552,30 +574,41 @@ int run_track_process(const Scenario& s, const PeerProcessOptions& options) {
   std::error_code ec;
   std::filesystem::remove(report_file, ec);
   PhaseTimes times;
+  RunCheckpoints ckpt(s, c, options.out_dir, options.checkpoint, false);  // before the peer
   DdsTrackEndpoint endpoint(dds, {s.hash_hex(), c.schedule.zones.base_dt_s()});
   DdsExchange& exchange = endpoint.exchange();
   std::int64_t steps = 0;
   std::optional<TrackVtkSeries> vtk;
-  if (c.vtk_interval_s > 0) vtk.emplace(model, options.out_dir, c.vtk_interval_s);
-  RunCheckpoints ckpt(s, c, options.out_dir, options.checkpoint, false);
+  if (c.vtk_interval_s > 0)
+    vtk.emplace(model, options.out_dir, c.vtk_interval_s,
+                ckpt.resuming() ? TrackVtkSeries::Start::resumed : TrackVtkSeries::Start::fresh);
   try {
     TrackServer server(endpoint, track, c.schedule, times);
     // Checkpoints: the track's part, written before the step's states are sent, so the
-    // vehicle finds it when it writes its own part and the manifest.
+    // vehicle finds it when it writes its own part and the manifest. The step's ParaView
+    // file comes first, so that the checkpoint's series includes it (as in one process).
     double t_prev = ckpt.start_time_s();
     server.set_after_step([&](std::int64_t step, double t) {
+      if (vtk) vtk->write_if_due(track.solver(), track.rail_loads());
       if (checkpoint_due(t_prev, t, options.checkpoint.interval_s)) {
         state_io::StateWriter w;
         track.write_state(w);
+        if (vtk) vtk->write_state(w);
         ckpt.write("track", step, t, w);
+        ckpt.keep_last_two("track", step);
       }
       t_prev = t;
     });
     if (ckpt.resuming()) {
-      ckpt.read("track", [&](state_io::StateReader& in) { track.read_state(in); });
+      ckpt.read("track", [&](state_io::StateReader& in) {
+        track.read_state(in);
+        if (vtk) vtk->read_state(in);
+      });
       exchange.resume_at(ckpt.resumed_step());
       server.resume_at(ckpt.resumed_step() + 1);
     }
+    // Here for the static pre-load (step 0, which after_step does not see); a no-op after
+    // the steps after_step has written.
     while (server.serve_one())
       if (vtk) vtk->write_if_due(track.solver(), track.rail_loads());
     steps = server.steps_served();

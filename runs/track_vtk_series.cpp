@@ -63,12 +63,14 @@ void write_ints(std::ofstream& f, const char* type, const std::string& name,
 }  // namespace
 
 TrackVtkSeries::TrackVtkSeries(const fe::TrackModel& model, std::filesystem::path out_dir,
-                               double interval_s)
+                               double interval_s, Start start)
     : model_(model), out_dir_(std::move(out_dir)), interval_s_(interval_s) {
   if (!(interval_s_ > 0)) throw std::invalid_argument("TrackVtkSeries: interval_s must be > 0");
-  std::error_code ec;
-  std::filesystem::remove_all(out_dir_ / "track", ec);
-  std::filesystem::remove(out_dir_ / "track.pvd", ec);
+  if (start == Start::fresh) {
+    std::error_code ec;
+    std::filesystem::remove_all(out_dir_ / "track", ec);
+    std::filesystem::remove(out_dir_ / "track.pvd", ec);
+  }
   std::filesystem::create_directories(out_dir_ / "track");
 
   std::vector<int> node_of_dof(static_cast<std::size_t>(model.dof_count), -1);
@@ -118,6 +120,37 @@ void TrackVtkSeries::finish(const fe::TrackSolver& solver, std::span<const fe::R
   std::filesystem::rename(partial, pvd);
 }
 
+std::string TrackVtkSeries::file_name(std::size_t index) {
+  return fmt::format("track/step_{:06d}.vtu", index);
+}
+
+void TrackVtkSeries::write_state(state_io::StateWriter& out) const {
+  out.put("vtk.next_t_s", next_t_);
+  std::vector<double> times;
+  for (const auto& step : steps_) times.push_back(step.first);
+  out.put("vtk.file_times_s", times);
+}
+
+void TrackVtkSeries::read_state(state_io::StateReader& in) {
+  in.get("vtk.next_t_s", next_t_);
+  std::vector<double> times;
+  in.get("vtk.file_times_s", times);
+  steps_.clear();
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const std::string name = file_name(i);
+    if (!std::filesystem::is_regular_file(out_dir_ / name))
+      in.fail("vtk.file_times_s", "the ParaView series of the checkpoint has " +
+                                      std::to_string(times.size()) + " files, " +
+                                      (out_dir_ / name).string() + " is missing");
+    steps_.push_back({times[i], name});
+  }
+  // What the interrupted run wrote after the checkpoint: the resumed run writes it again.
+  std::error_code ec;
+  std::filesystem::remove(out_dir_ / "track.pvd", ec);
+  for (std::size_t i = times.size(); std::filesystem::exists(out_dir_ / file_name(i)); ++i)
+    std::filesystem::remove(out_dir_ / file_name(i), ec);
+}
+
 void TrackVtkSeries::write(const fe::TrackSolver& solver, std::span<const fe::RailLoad> loads) {
   const std::size_t nodes = model_.nodes.size(), points = nodes + loads.size();
   std::vector<double> xyz, u, v, f;
@@ -161,7 +194,7 @@ void TrackVtkSeries::write(const fe::TrackSolver& solver, std::span<const fe::Ra
     types.push_back(1);  // VTK_VERTEX
     parts.push_back(Part::contact);
   }
-  const std::string name = fmt::format("track/step_{:06d}.vtu", steps_.size());
+  const std::string name = file_name(steps_.size());
   std::ofstream file(out_dir_ / name);
   file << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
           "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"

@@ -15,6 +15,10 @@
 //              own frame, docs/PHYSICS.md 1.5), contact_force_N (on the rail; 0 at nodes).
 // Deriving the lines from K's pattern shows any model, generated or imported, as its FE code
 // connected it.
+// In a checkpointed run (docs/CHECKPOINT.md) the series' position (the files written so far
+// and the next file's time) is part of the checkpoint: a resumed run keeps the files up to the
+// checkpoint, overwrites those the interrupted run wrote after it, and its track.pvd lists
+// the whole series once.
 #include <filesystem>
 #include <span>
 #include <string>
@@ -23,13 +27,17 @@
 
 #include "fe_track/rail_load_vector.hpp"
 #include "fe_track/track_solver.hpp"
+#include "state_io/state_archive.hpp"
 
 namespace vti::runs {
 
 class TrackVtkSeries {
  public:
-  // interval_s > 0. Removes an older OUT/track folder and OUT/track.pvd.
-  TrackVtkSeries(const fe::TrackModel& model, std::filesystem::path out_dir, double interval_s);
+  enum class Start { fresh, resumed };
+  // interval_s > 0. A fresh series removes an older OUT/track folder and OUT/track.pvd; a
+  // resumed one keeps them until read_state.
+  TrackVtkSeries(const fe::TrackModel& model, std::filesystem::path out_dir, double interval_s,
+                 Start start = Start::fresh);
 
   // At every step: writes a file when t has reached the next multiple of the interval.
   void write_if_due(const fe::TrackSolver& solver, std::span<const fe::RailLoad> loads);
@@ -38,7 +46,15 @@ class TrackVtkSeries {
 
   int files_written() const { return static_cast<int>(steps_.size()); }
 
+  // Checkpoint state: the next file's time and the times of the files written so far (their
+  // names follow from their index). read_state refuses a series whose files are not all in
+  // OUT/track/ and removes the files and track.pvd the interrupted run wrote after the
+  // checkpoint.
+  void write_state(state_io::StateWriter& out) const;
+  void read_state(state_io::StateReader& in);
+
  private:
+  static std::string file_name(std::size_t index);  // OUT-relative, track/step_NNNNNN.vtu
   void write(const fe::TrackSolver& solver, std::span<const fe::RailLoad> loads);
 
   const fe::TrackModel& model_;

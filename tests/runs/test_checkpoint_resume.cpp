@@ -7,7 +7,12 @@
 // mode is refused with both values named.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -235,6 +240,147 @@ TEST_F(IdaResume, StandardOverDdsResumedRunEqualsInProcessResumed) {
   EXPECT_EQ(slurp(dir.path / "contacts.csv"), slurp(resumed_->dir.path / "contacts.csv"));
   expect_ida_within_tolerance(whole_->path, dir.path, newmark_->path);
   expect_resumed_from_first_checkpoint(dir.path);
+}
+
+// The ParaView series (output.vtk_interval_s) of a resumed run: the files up to the
+// checkpoint stay, those the interrupted run wrote after it are written again, and track.pvd
+// lists every step once. The interruption here comes right after the checkpoint, so files
+// written after it (a later interruption) are put there by hand: a copy of the first file
+// under the next two names, and a stale track.pvd.
+std::vector<std::string> vtk_files(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "track"))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+void expect_vtk_series_continues(const std::string& mode, const std::string& tag) {
+  const std::string vtk = " --set output.vtk_interval_s=0.0005";
+  TempDir whole(tag);
+  const auto a = run_vtisim("run " + kScenario + kShort + vtk + mode + " --out " +
+                            whole.path.string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  TempDir dir(tag + "_resumed");
+  const std::string out = dir.path.string();
+  const auto first = run_vtisim("run " + kScenario + kShort + kInterval + vtk + mode + " --out " +
+                                out + " --test-interrupt-after-checkpoints 1");
+  ASSERT_NE(first.exit_code, 0) << first.err;
+  // Files at the start (t = 0 or the first step), 0.5 and 1 ms, the last one at the
+  // checkpoint's own step.
+  EXPECT_EQ(vtk_files(dir.path),
+            (std::vector<std::string>{"step_000000.vtu", "step_000001.vtu", "step_000002.vtu"}));
+  EXPECT_FALSE(std::filesystem::exists(dir.path / "track.pvd"));
+  for (const char* later : {"step_000003.vtu", "step_000004.vtu"})
+    std::filesystem::copy_file(dir.path / "track/step_000000.vtu", dir.path / "track" / later);
+  std::ofstream(dir.path / "track.pvd") << "stale\n";
+  const auto resumed = run_vtisim("run --resume " + out + " --quiet");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+
+  // 0 to 4 ms every 0.5 ms: nine files, each equal to the uninterrupted run's byte for byte
+  // (the solvers resume bit for bit), and the same collection.
+  const auto names = vtk_files(whole.path);
+  ASSERT_EQ(names.size(), 9u);
+  EXPECT_EQ(vtk_files(dir.path), names);
+  for (const auto& n : names)
+    EXPECT_TRUE(slurp(dir.path / "track" / n) == slurp(whole.path / "track" / n)) << n;
+  const std::string pvd = slurp(dir.path / "track.pvd");
+  EXPECT_EQ(pvd, slurp(whole.path / "track.pvd"));
+  // Every file once, in time order.
+  std::vector<double> times;
+  for (const auto& n : names) {
+    const std::string key = "file=\"track/" + n + "\"";
+    const auto at = pvd.find(key);
+    ASSERT_NE(at, std::string::npos) << n << "\n" << pvd;
+    EXPECT_EQ(pvd.find(key, at + 1), std::string::npos) << n << " listed twice";
+    const auto ts = pvd.rfind("timestep=\"", at);
+    times.push_back(std::stod(pvd.substr(ts + 10)));
+  }
+  for (std::size_t i = 1; i < times.size(); ++i) EXPECT_GT(times[i], times[i - 1]);
+  EXPECT_NEAR(times.back(), 0.004, 1e-5);  // the end, within a coupling step (10 µs)
+}
+
+TEST(CheckpointResume, NewApproachResumedRunContinuesTheParaViewSeries) {
+  expect_vtk_series_continues(" --mode new", "ckpt_vtk_new");
+}
+
+// Over DDS the track process writes the series; Newmark, so that the files match bit for bit.
+TEST(CheckpointResume, StandardOverDdsResumedRunContinuesTheParaViewSeries) {
+  expect_vtk_series_continues(
+      " --mode standard --transport dds --set solver.implicit.method=newmark", "ckpt_vtk_dds");
+}
+
+// Two hosts: `vtisim track` and `vtisim mbs` started by hand, each writing into its own
+// folder, as on two machines (the network does not matter here: loopback). Each folder gets
+// only its process's parts, the last two, and no manifest. --resume on either host alone
+// names the missing part; with each host's parts copied to the other, both resume and the
+// vehicle's wheels.csv equals the uninterrupted run's (Newmark: bit for bit).
+TEST(CheckpointResume, TwoFolderStandardRunResumesOnceThePartsAreCopied) {
+  TempDir dir("ckpt_two_folders");
+  const std::string nm = " --set solver.implicit.method=newmark";
+  const auto whole = run_vtisim("run " + kScenario + kShort + nm +
+                                " --mode standard --transport inprocess --out " +
+                                (dir.path / "whole").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const auto track_dir = dir.path / "host_a", mbs_dir = dir.path / "host_b";
+  const std::string id = "ckpt_two_" + std::to_string(getpid());
+  auto both = [&](const std::string& extra, const std::string& mbs_extra) {
+    const std::string common = " " + kScenario + kShort + nm + kInterval + " --run-id " + id + extra;
+    const std::string cmd = std::string(VTISIM_EXE) + " track" + common + " --out " +
+                            track_dir.string() + " 2>" + (dir.path / "track.err").string() +
+                            " & " + VTISIM_EXE + " mbs" + common + mbs_extra + " --out " +
+                            mbs_dir.string() + " 2>" + (dir.path / "mbs.err").string() +
+                            "; m=$?; wait $!; t=$?; exit $(((m != 0) * 2 + (t != 0)))";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;  // 2: mbs failed, 1: track failed
+  };
+  // Interrupted after its third checkpoint (3 ms): the track process then loses its peer.
+  const int first = both("", " --test-interrupt-after-checkpoints 3");
+  EXPECT_NE(first, 0) << slurp(dir.path / "mbs.err");
+  EXPECT_NE(slurp(dir.path / "mbs.err").find("no manifest"), std::string::npos)
+      << slurp(dir.path / "mbs.err");
+  auto parts = [](const std::filesystem::path& d) {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(d / "checkpoint"))
+      if (e.path().extension() == ".bin") names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  // The last two checkpoints (2 and 3 ms at 10 µs coupling steps: steps 200 and 300).
+  EXPECT_EQ(parts(track_dir), (std::vector<std::string>{"step_000000000200.track.bin",
+                                                        "step_000000000300.track.bin"}));
+  EXPECT_EQ(parts(mbs_dir), (std::vector<std::string>{"step_000000000200.vehicle.bin",
+                                                      "step_000000000300.vehicle.bin"}));
+  EXPECT_FALSE(std::filesystem::exists(mbs_dir / "checkpoint/manifest.json"));
+
+  // Either process resumed on its own host alone: the other's part is named as missing.
+  const std::string resume = " " + kScenario + kShort + nm + kInterval + " --run-id " + id +
+                             " --resume --out ";
+  const auto a = run_vtisim("track" + resume + track_dir.string());
+  EXPECT_NE(a.exit_code, 0);
+  EXPECT_NE(a.err.find("the track part of step 300 (step_000000000300.track.bin), but no "
+                       "vehicle part (step_*.vehicle.bin)"),
+            std::string::npos)
+      << a.err;
+  EXPECT_NE(a.err.find("copy the other host's OUT/checkpoint/step_*.bin files"), std::string::npos)
+      << a.err;
+  const auto b = run_vtisim("mbs" + resume + mbs_dir.string());
+  EXPECT_NE(b.exit_code, 0);
+  EXPECT_NE(b.err.find("no track part (step_*.track.bin)"), std::string::npos) << b.err;
+
+  // Each host's parts copied to the other (README, "The standard approach on two machines").
+  for (const auto& name : parts(track_dir))
+    std::filesystem::copy_file(track_dir / "checkpoint" / name, mbs_dir / "checkpoint" / name);
+  for (const auto& name : parts(mbs_dir))
+    if (name.find(".vehicle.") != std::string::npos)
+      std::filesystem::copy_file(mbs_dir / "checkpoint" / name, track_dir / "checkpoint" / name);
+  ASSERT_EQ(both(" --resume", ""), 0) << slurp(dir.path / "track.err") << slurp(dir.path / "mbs.err");
+  const auto report = nlohmann::json::parse(slurp(mbs_dir / "report.json"));
+  EXPECT_NEAR(report["checkpoints"]["resumed_from_time_s"].get<double>(), 0.003, 1e-9);
+  const std::string wheels = slurp(dir.path / "whole" / "wheels.csv");
+  ASSERT_GT(wheels.size(), 1000u);
+  EXPECT_EQ(slurp(mbs_dir / "wheels.csv"), wheels);
+  EXPECT_EQ(slurp(mbs_dir / "contacts.csv"), slurp(dir.path / "whole" / "contacts.csv"));
 }
 
 // One interrupted new-approach run to be resumed wrongly.
