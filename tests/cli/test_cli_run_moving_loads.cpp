@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -165,5 +166,28 @@ TEST(CliRunMovingLoads, BadLoadInputIsAClearError) {
     auto r = run_vtisim(kRunTangent + " --set solver.methd=implicit --quiet --out " + (dir.path / "c").string());
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("solver.methd"), std::string::npos) << r.err;
+  }
+}
+
+// Issue 12, item 7: --mode and --transport choose how a vehicle and the FE track are coupled;
+// a moving-load or rigid-track scenario ignored them silently and ran. Now refused, naming the
+// kind of scenario, before anything is written.
+TEST(CliRunMovingLoads, ModeOptionIsRefusedWithoutAVehicleOnTheFeTrack) {
+  TempDir dir("ml_mode");
+  const std::string rigid = "run " VTI_SOURCE_DIR "/scenarios/vehicle_rigid_tangent.yaml";
+  const std::pair<std::string, std::string> cases[] = {
+      {kRunTangent + " --mode standard", "this scenario has no vehicle (moving loads)"},
+      {kRunTangent + " --transport inprocess", "this scenario has no vehicle (moving loads)"},
+      {rigid + " --mode new", "this scenario has a vehicle on rigid track"}};
+  int k = 0;
+  for (const auto& [args, kind] : cases) {
+    const auto out = dir.path / std::to_string(k++);
+    auto r = run_vtisim(args + " --set end_time_s=0.0001 --quiet --out " + out.string());
+    EXPECT_EQ(r.exit_code, 1) << args;
+    EXPECT_NE(r.err.find("--mode and --transport choose how a vehicle and the FE track are "
+                         "coupled; " + kind + ": remove the option"),
+              std::string::npos)
+        << args << "\n" << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out / "report.json")) << args;
   }
 }

@@ -118,6 +118,59 @@ void kill_one_and_check(const std::string& victim) {
   EXPECT_FALSE(std::filesystem::exists(dir.path / "out" / "report.json"));
 }
 
+// Issue 12, item 7: a hung peer under a liveliness lease longer than the answer timeout was
+// reported as killed. SIGSTOP keeps the track process alive for DDS (its lease, 30 s, does not
+// run out), so the vehicle's 2 s answer timeout ends the run: the message says the track does
+// not answer, and the launcher that the track was stopped by it, not that it was killed.
+TEST(StandardRunProcesses, StoppedTrackUnderALongLeaseIsReportedAsNotAnswering) {
+  TempDir dir("stop_track");
+  auto err = dir.path / "launcher.err";
+  std::vector<std::string> args = {"run", kScenario, "--mode", "standard", "--quiet", "--out",
+                                   (dir.path / "out").string()};
+  for (const auto& s : std::vector<std::string>{
+           "end_time_s=5", "track.length_m=42", "track.mesh.element_length_m=0.3",
+           "coupling.dds.liveliness_lease_s=30", "coupling.dds.timeout_s=2"})
+    args.insert(args.end(), {"--set", s});
+  pid_t launcher = spawn_vtisim(args, err);
+  pid_t track = 0;
+  const std::regex pids("track pid ([0-9]+), vehicle \\(mbs\\) pid ([0-9]+)");
+  for (auto t0 = Clock::now(); seconds_since(t0) < 20 && !track;) {
+    std::smatch m;
+    std::string text = slurp(err);
+    if (std::regex_search(text, m, pids)) track = std::stoi(m[1]);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_GT(track, 0) << slurp(err);
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // mid-run, as in kill_one_and_check
+  ASSERT_EQ(kill(track, SIGSTOP), 0);
+  const auto t_stop = Clock::now();
+  int status = 0;
+  pid_t done = 0;
+  while ((done = waitpid(launcher, &status, WNOHANG)) == 0 && seconds_since(t_stop) < 20)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  if (done == 0) {
+    kill(track, SIGKILL);
+    kill(launcher, SIGKILL);
+    waitpid(launcher, &status, 0);
+    FAIL() << "launcher still running 20 s after SIGSTOP: " << slurp(err);
+  }
+  // The 2 s timeout plus the launcher's stop; 20 s bound against waiting for the 30 s lease.
+  EXPECT_LT(seconds_since(t_stop), 20.0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  const std::string text = slurp(err);
+  EXPECT_NE(text.find("within 2 s (coupling.dds.timeout_s): it is alive for DDS but does not "
+                      "answer (hung"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("track (pid " + std::to_string(track) + ") was stopped by the launcher"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("killed"), std::string::npos) << text;
+  EXPECT_NE(kill(track, 0), 0) << "track process left behind";
+  EXPECT_FALSE(std::filesystem::exists(dir.path / "out" / "report.json"));
+}
+
 TEST(StandardRunProcesses, KilledTrackProcessEndsTheRunAndIsNamed) { kill_one_and_check("track"); }
 
 TEST(StandardRunProcesses, KilledMbsProcessEndsTheRunAndIsNamed) { kill_one_and_check("mbs"); }
