@@ -34,7 +34,8 @@ find tests/data/profiles -name '*.txt' | head -20 | xargs -I{} cp {} "$seeds/pla
 cp tests/data/profiles/*.slcs "$seeds/slcs/"
 model_bin=build/bin/vtisim
 if [ -x "$model_bin" ]; then
-  "$model_bin" model --set track.length_m=3 --export "$seeds/model" >/dev/null
+  # The tangent track (the embedded default is the turnout, which has no track.length_m).
+  "$model_bin" model scenarios/tangent_track.yaml --set track.length_m=3 --export "$seeds/model" >/dev/null
   cp "$seeds"/model/*.mtx "$seeds/matrix_market/"
   cp "$seeds/model/dofs.json" "$seeds/dof_map/"
   # A checkpoint part of a short coupled run, without its 8-byte magic (the target reads the
