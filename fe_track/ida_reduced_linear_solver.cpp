@@ -7,6 +7,7 @@
 #include <Eigen/CholmodSupport>
 #include <fmt/format.h>
 #include <ida/ida.h>
+#include <ida/ida_ls.h>
 #include <nvector/nvector_serial.h>
 
 namespace vti::fe {
@@ -35,17 +36,25 @@ std::vector<double> values_on(const SpMat& pattern, const SpMat& X) {
 }  // namespace
 
 struct IdaReducedLinearSolver::Factor {
-  Eigen::CholmodSimplicialLLT<SpMat, Eigen::Lower> llt;
-  double cj = 0;  // the c_j it was factorised at (0: none)
+  Eigen::CholmodSimplicialLLT<SpMat, Eigen::Lower> llt;  // analysed once, refactorised in place
+  double cj = 0;                // the c_j it holds (0: none)
+  std::vector<char> closed;     // the closed gaps it holds
+  std::uint64_t last_use = 0;
   bool analysed = false;
 };
+
+// Two c_j are the same factor if they differ by round-off only (IDA's stop-time clamp scales a
+// step by 1 − 4u); IDA's own band (IDASetDeltaCjLSetup) decides anything larger.
+static bool same_cj(double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(b); }
 
 IdaReducedLinearSolver::IdaReducedLinearSolver(SUNContext ctx, const SpMat& M, const SpMat& C,
                                                const SpMat& K, const std::vector<char>& spring_only,
                                                const std::vector<GapSupport>& gaps,
-                                               double delta_cj)
+                                               int cached_factors)
     : n_(static_cast<int>(K.rows())), M_(&M), C_(&C), spring_only_(spring_only), gaps_(gaps),
-      delta_cj_(delta_cj) {
+      cached_factors_(cached_factors) {
+  if (cached_factors_ < 1)
+    throw std::invalid_argument("IDA (linear_solver cholmod_reduced): at least one cached factor");
   // The elimination needs the spring-only dofs' columns of M and C empty (a zero diagonal of
   // a positive semi-definite matrix empties its row and column).
   for (const SpMat* X : {&M, &C})
@@ -79,16 +88,36 @@ IdaReducedLinearSolver::IdaReducedLinearSolver(SUNContext ctx, const SpMat& M, c
   rhs_ = bx_d_ = dx_ = Eigen::VectorXd::Zero(n_);
 
   ls_ = SUNLinSolNewEmpty(ctx);
-  if (!ls_) throw std::runtime_error("IDA: cannot create the reduced linear solver");
+  placeholder_ = SUNMatNewEmpty(ctx);
+  if (!ls_ || !placeholder_) throw std::runtime_error("IDA: cannot create the reduced linear solver");
   ls_->content = this;
-  ls_->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; };
+  ls_->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
   ls_->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+  ls_->ops->setup = &IdaReducedLinearSolver::ls_setup;
   ls_->ops->solve = &IdaReducedLinearSolver::ls_solve;
   ls_->ops->free = [](SUNLinearSolver) { return 0; };  // the destructor frees it
+  // The placeholder stands for A = K + c_j C + c_j² M: IDA zeroes it before each "Jacobian"
+  // evaluation (nothing to do) and hands it to setup and solve, which use the factors.
+  placeholder_->content = this;
+  placeholder_->ops->getid = [](SUNMatrix) { return SUNMATRIX_CUSTOM; };
+  placeholder_->ops->zero = [](SUNMatrix) { return 0; };
 }
 
 IdaReducedLinearSolver::~IdaReducedLinearSolver() {
   if (ls_) SUNLinSolFreeEmpty(ls_);
+  if (placeholder_) SUNMatFreeEmpty(placeholder_);
+}
+
+int IdaReducedLinearSolver::attach(void* ida_mem) {
+  int flag = IDASetLinearSolver(ida_mem, ls_, placeholder_);
+  if (flag == IDALS_SUCCESS) flag = IDASetJacFn(ida_mem, &IdaReducedLinearSolver::record_cj);
+  return flag;
+}
+
+int IdaReducedLinearSolver::record_cj(double, double cj, N_Vector, N_Vector, N_Vector, SUNMatrix A,
+                                      void*, N_Vector, N_Vector, N_Vector) {
+  static_cast<IdaReducedLinearSolver*>(A->content)->cj_jacobian_ = cj;
+  return 0;
 }
 
 void IdaReducedLinearSolver::note_gap_state(const double* x) {
@@ -96,58 +125,86 @@ void IdaReducedLinearSolver::note_gap_state(const double* x) {
     closed_[i] = gaps_[i].closed(x[gaps_[i].dof]) ? 1 : 0;
 }
 
-IdaReducedLinearSolver::Factor& IdaReducedLinearSolver::factor_for_closed_set() {
-  auto it = factors_.find(closed_);
-  if (it == factors_.end()) it = factors_.emplace(closed_, std::make_unique<Factor>()).first;
-  Factor& f = *it->second;
-  if (f.cj == cj_factor_) return f;
+IdaReducedLinearSolver::Factor& IdaReducedLinearSolver::factor_for(double cj) {
+  ++use_clock_;
+  Factor* lru = nullptr;
+  for (auto& f : factors_) {
+    if (f->cj > 0 && same_cj(f->cj, cj) && f->closed == closed_) {
+      f->last_use = use_clock_;
+      return *f;
+    }
+    if (!lru || f->last_use < lru->last_use) lru = f.get();
+  }
+  // A miss: a new slot while the cache has room, else the least recently used one, whose
+  // symbolic analysis (the same pattern) is kept.
+  Factor* f = lru;
+  if (static_cast<int>(factors_.size()) < cached_factors_) {
+    factors_.push_back(std::make_unique<Factor>());
+    f = factors_.back().get();
+  }
   const double c0 = thread_cpu_s();
-  const double cj = cj_factor_;
   SpMat A = pattern_;
   double* a = A.valuePtr();
   for (std::size_t p = 0; p < k_on_.size(); ++p) a[p] = k_on_[p] + cj * (c_on_[p] + cj * m_on_[p]);
   for (std::size_t i = 0; i < gaps_.size(); ++i)
     if (closed_[i])
       a[gap_diag_[i]] += gaps_[i].k_N_per_m + (spring_only_[gaps_[i].dof] ? 0.0 : cj * gaps_[i].c_Ns_per_m);
-  if (!f.analysed) f.llt.analyzePattern(A);  // once per set: the pattern never changes
-  f.analysed = true;
-  f.llt.factorize(A);
-  if (f.llt.info() != Eigen::Success) {
-    f.cj = 0;
+  if (!f->analysed) f->llt.analyzePattern(A);  // a new slot: once (one pattern for all)
+  f->analysed = true;
+  f->cj = 0;
+  f->closed = closed_;
+  f->llt.factorize(A);
+  if (f->llt.info() != Eigen::Success)
     throw std::runtime_error(
         "K + c_j C + c_j² M is not positive definite (a negative mass, damping or stiffness "
         "in M, C, K, or a track free to move as a rigid body?)");
-  }
-  f.cj = cj;
+  f->cj = cj;
+  f->last_use = use_clock_;
   ++factorisations_;
   factor_cpu_s_ += thread_cpu_s() - c0;
-  return f;
+  return *f;
 }
 
-int IdaReducedLinearSolver::solve(double* b) {
-  double cj = 0;
-  if (IDAGetCurrentCj(ida_mem_, &cj) != IDA_SUCCESS || !(cj > 0)) {
-    last_error_ = "IDAGetCurrentCj gave no positive c_j";
+int IdaReducedLinearSolver::ls_setup(SUNLinearSolver S, SUNMatrix) {
+  auto& self = *static_cast<IdaReducedLinearSolver*>(S->content);
+  const double cj = self.cj_jacobian_;
+  if (!(cj > 0)) {
+    self.last_error_ = "IDA set up the linear solver without a positive c_j";
     return SUNLS_PACKAGE_FAIL_UNREC;
   }
-  // IDA's rule for keeping a Newton matrix (header).
-  const double lo = (1 - delta_cj_) / (1 + delta_cj_), hi = (1 + delta_cj_) / (1 - delta_cj_);
-  const double ratio = cj_factor_ > 0 ? cj / cj_factor_ : 0.0;
-  if (!(ratio >= lo && ratio <= hi)) {
-    cj_factor_ = cj;
+  ++self.setups_;
+  const long before = self.factorisations_;
+  try {
+    self.factor_for(cj);
+  } catch (const std::exception& e) {
+    self.last_error_ = e.what();
+    return SUNLS_PACKAGE_FAIL_UNREC;
+  }
+  if (self.factorisations_ == before) ++self.cache_hits_;
+  self.cj_setup_ = cj;
+  return SUNLS_SUCCESS;
+}
+
+int IdaReducedLinearSolver::solve(const double* b, double* x) {
+  const double cj = cj_setup_;  // IDA scales the result for its current c_j (idaLsSolve)
+  if (!(cj > 0)) {
+    last_error_ = "IDA solved before it set up the linear solver";
+    return SUNLS_PACKAGE_FAIL_UNREC;
+  }
+  if (P_cj_ != cj) {
     double* p = P_.valuePtr();
     for (std::size_t q = 0; q < c_on_.size(); ++q) p[q] = c_on_[q] + cj * m_on_[q];
+    P_cj_ = cj;
   }
   Factor* f = nullptr;
   try {
-    f = &factor_for_closed_set();
+    f = &factor_for(cj);  // the closed set may have changed since the setup
   } catch (const std::exception& e) {
     last_error_ = e.what();
     return SUNLS_PACKAGE_FAIL_UNREC;
   }
   const double c0 = thread_cpu_s();
   const int n = n_;
-  const double cjf = cj_factor_;
   const double* bx = b;
   const double* bv = b + n;
   // A δx = b_f + (C + c_j M) b_x(differential rows) + closed gaps' dampers (header).
@@ -163,26 +220,22 @@ int IdaReducedLinearSolver::solve(double* b) {
     rhs_[d] += spring_only_[d] ? -gaps_[k].c_Ns_per_m * bv[d] : gaps_[k].c_Ns_per_m * bx[d];
   }
   dx_ = f->llt.solve(rhs_);
-  // δv = c_j δx − b_x on differential rows, b_v on the placeholders; then IDA's scaling for a
-  // factor taken at another c_j.
-  const double scale = cj == cjf ? 1.0 : 2.0 / (1.0 + cj / cjf);
+  // δv = c_j δx − b_x on differential rows, b_v on the placeholders.
   for (int i = 0; i < n; ++i) {
-    const double dv = spring_only_[i] ? b[n + i] : cjf * dx_[i] - b[i];
-    b[i] = scale * dx_[i];
-    b[n + i] = scale * dv;
+    x[n + i] = spring_only_[i] ? b[n + i] : cj * dx_[i] - b[i];
+    x[i] = dx_[i];
   }
   ++solves_;
   solve_cpu_s_ += thread_cpu_s() - c0;
   for (int i = 0; i < 2 * n; ++i)
-    if (!std::isfinite(b[i])) return SUNLS_PACKAGE_FAIL_REC;
+    if (!std::isfinite(x[i])) return SUNLS_PACKAGE_FAIL_REC;
   return SUNLS_SUCCESS;
 }
 
 int IdaReducedLinearSolver::ls_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b,
                                      double) {
   auto& self = *static_cast<IdaReducedLinearSolver*>(S->content);
-  N_VScale(1.0, b, x);
-  return self.solve(N_VGetArrayPointer(x));
+  return self.solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
 }
 
 }  // namespace vti::fe

@@ -16,15 +16,19 @@
 // reference BLAS the supernodal factor took 36 ms and a solve 3.0 ms CPU at 21,820 dofs
 // against 4 ms and 1.4 ms simplicial (vtisim bench track, same run).
 //
-// SUNDIALS 6.4 "matrix-embedded" linear solver: IDA never calls its setup, so the solve asks
-// IDA for c_j (IDAGetCurrentCj) and decides itself when to refactorise, with IDA's own rule for
-// a direct solver: keep the factor while c_j / c_j,factor stays within
-// [(1 − δ)/(1 + δ), (1 + δ)/(1 − δ)] (δ as IDASetDeltaCjLSetup) and scale the correction by
-// 2/(1 + c_j/c_j,factor), as IDA does for an out-of-date Newton matrix (idaLsSolve, scalesol).
+// A SUNDIALS 6.4 direct linear solver (SUNLINEARSOLVER_DIRECT) on a placeholder SUNMatrix whose
+// "Jacobian" evaluation only records c_j: IDA itself decides when to set up (its rule: c_j
+// left the band of IDASetDeltaCjLSetup, a convergence failure, the first step), resets its
+// Newton rate estimate after each setup, and scales a correction made with an out-of-date
+// factor by 2/(1 + c_j/c_j,setup) (idaLsSolve). A setup finds the factor for c_j in a small
+// cache (least recently used out) before it factorises: with IDA's step changes restricted to
+// halving and doubling (ImplicitTrackSolver, ida_step: coupling) the same few c_j = α_k/h come
+// back again and again (order 1 or 2, h = Δt/2^m), so a coupled run factorises a few times in
+// all instead of at every change of h. Each cache slot keeps its CHOLMOD symbolic analysis.
 // The set of closed gaps is the one of the iterate the residual was last evaluated at (IDA
 // evaluates F at an iterate before it solves there), so every Newton step is exact for the
 // piecewise-linear gap law.
-#include <map>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +37,7 @@
 #include <Eigen/SparseCore>
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
 
 #include "fe_track/track_system.hpp"
 
@@ -42,24 +47,26 @@ class IdaReducedLinearSolver {
  public:
   // M, C, K must outlive the solver; `spring_only` marks the massless dofs without a damper
   // (x algebraic, v = 0 placeholder), as ImplicitTrackSolver lays out its residual.
+  // `cached_factors`: how many factors (c_j, closed gaps) are kept.
   IdaReducedLinearSolver(SUNContext ctx, const Eigen::SparseMatrix<double>& M,
                          const Eigen::SparseMatrix<double>& C, const Eigen::SparseMatrix<double>& K,
                          const std::vector<char>& spring_only, const std::vector<GapSupport>& gaps,
-                         double delta_cj);
+                         int cached_factors = kDefaultCachedFactors);
+  // Six: order 1 and 2 at h = Δt, Δt/2, Δt/4.
+  static constexpr int kDefaultCachedFactors = 6;
   ~IdaReducedLinearSolver();
   IdaReducedLinearSolver(const IdaReducedLinearSolver&) = delete;
   IdaReducedLinearSolver& operator=(const IdaReducedLinearSolver&) = delete;
 
-  // The SUNLinearSolver to hand to IDASetLinearSolver(ida, ..., nullptr); `ida_mem` is asked
-  // for c_j at each solve.
-  SUNLinearSolver linear_solver() const { return ls_; }
-  void attach(void* ida_mem) { ida_mem_ = ida_mem; }
+  // Attaches the solver to IDA (IDASetLinearSolver with the placeholder matrix, IDASetJacFn);
+  // returns IDA's flag.
+  int attach(void* ida_mem);
   // The residual's iterate: which gapped supports are closed at displacement x (n values).
   void note_gap_state(const double* x);
-  // IDA's δ (IDASetDeltaCjLSetup) for the refactorisation rule.
-  void set_delta_cj(double delta_cj) { delta_cj_ = delta_cj; }
 
   long factorisations() const { return factorisations_; }
+  long setups() const { return setups_; }          // IDA's setup calls
+  long cache_hits() const { return cache_hits_; }  // setups served by a kept factor
   long solves() const { return solves_; }
   double factor_cpu_s() const { return factor_cpu_s_; }
   double solve_cpu_s() const { return solve_cpu_s_; }
@@ -68,9 +75,12 @@ class IdaReducedLinearSolver {
 
  private:
   struct Factor;
-  int solve(double* b);  // b = [b_x; b_v] in, [δx; δv] out (SUNLS_* flag)
-  Factor& factor_for_closed_set();
+  int solve(const double* b, double* x);  // b = [b_x; b_v] in, x = [δx; δv] out (SUNLS_* flag)
+  Factor& factor_for(double cj);           // for the current closed set
+  static int ls_setup(SUNLinearSolver S, SUNMatrix);
   static int ls_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, double);
+  static int record_cj(double t, double cj, N_Vector, N_Vector, N_Vector, SUNMatrix A, void*,
+                       N_Vector, N_Vector, N_Vector);
 
   int n_ = 0;
   const Eigen::SparseMatrix<double>* M_ = nullptr;
@@ -81,15 +91,18 @@ class IdaReducedLinearSolver {
   Eigen::SparseMatrix<double> pattern_;
   std::vector<double> k_on_, c_on_, m_on_;
   std::vector<long> gap_diag_;  // position of each gap dof's diagonal in pattern_
-  Eigen::SparseMatrix<double> P_;  // C + c_j M at c_j,factor
-  std::map<std::vector<char>, std::unique_ptr<Factor>> factors_;  // per set of closed gaps
-  std::vector<char> closed_;  // at the residual's last iterate
-  double cj_factor_ = 0;      // the c_j the factors hold (0: none yet)
-  double delta_cj_ = 0.25;
+  Eigen::SparseMatrix<double> P_;  // C + c_j M at c_j,setup
+  std::vector<std::unique_ptr<Factor>> factors_;  // the cache, at most cached_factors_
+  int cached_factors_ = kDefaultCachedFactors;
+  std::uint64_t use_clock_ = 0;  // for least-recently-used eviction
+  std::vector<char> closed_;     // at the residual's last iterate
+  double cj_jacobian_ = 0;       // c_j of IDA's last Jacobian call (its setup follows)
+  double cj_setup_ = 0;          // c_j of the last setup (0: none yet): solves use its factor
+  double P_cj_ = 0;              // c_j that P_ holds
   Eigen::VectorXd rhs_, bx_d_, dx_;
-  void* ida_mem_ = nullptr;
   SUNLinearSolver ls_ = nullptr;
-  long factorisations_ = 0, solves_ = 0;
+  SUNMatrix placeholder_ = nullptr;
+  long factorisations_ = 0, solves_ = 0, setups_ = 0, cache_hits_ = 0;
   double factor_cpu_s_ = 0, solve_cpu_s_ = 0;
   std::string last_error_;
 };

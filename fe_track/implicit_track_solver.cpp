@@ -237,8 +237,8 @@ ImplicitTrackSolver::ImplicitTrackSolver(const TrackSystem& system, const Implic
     : TrackSolver(system), settings_(settings), impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   const int n = s.n = system.dof_count();
-  if (!(settings.rtol > 0) || !(settings.atol_m > 0))
-    throw std::invalid_argument("implicit solver: rtol and atol_m must be > 0");
+  if (!(settings.rtol > 0) || !(settings.atol_m > 0) || !(settings.atol_m_per_s > 0))
+    throw std::invalid_argument("implicit solver: rtol, atol_m and atol_m_per_s must be > 0");
   s.M = &system.M();
   s.C = &system.C();
   s.K = &system.K();
@@ -266,7 +266,7 @@ ImplicitTrackSolver::ImplicitTrackSolver(const TrackSystem& system, const Implic
     idp[i] = s.spring_only[i] ? 0.0 : 1.0;
     idp[n + i] = massless[i] ? 0.0 : 1.0;
     at[i] = settings.atol_m;
-    at[n + i] = settings.atol_m * 1e3;
+    at[n + i] = settings.atol_m_per_s;
   }
   for (int i = 0; i < 2 * n; ++i) n_algebraic_ += idp[i] == 0.0;
   N_VConst(0.0, s.y);
@@ -300,12 +300,31 @@ ImplicitTrackSolver::ImplicitTrackSolver(const TrackSystem& system, const Implic
     check(IDASetLinearSolver(s.ida, s.LS, s.J), "IDASetLinearSolver");
     check(IDASetJacFn(s.ida, &Impl::jacobian), "IDASetJacFn");
   } else {
-    // IDA's default δ for keeping a Newton matrix is 0.25 (advance() sets 0.05 when the step
+    // IDA's default δ for keeping a Newton matrix is 0.25 (advance() narrows it when the step
     // is held at the coupling step).
     s.reduced = std::make_unique<IdaReducedLinearSolver>(s.ctx, *s.M, *s.C, *s.K, s.spring_only,
-                                                         system.gaps(), 0.25);
-    s.reduced->attach(s.ida);
-    check(IDASetLinearSolver(s.ida, s.reduced->linear_solver(), nullptr), "IDASetLinearSolver");
+                                                         system.gaps());
+    check(s.reduced->attach(s.ida), "IDASetLinearSolver");
+  }
+  if (settings.step_control == IdaStepControl::coupling) {
+    // Step changes by halving and doubling only, as DASSL does (Brenan, Campbell & Petzold
+    // 1996, 5.4): IDA still picks the order and whether to change h from its error estimate,
+    // but the step stays h = Δt/2^m, so c_j = α_k/h takes a few values whose factors the
+    // reduced solver keeps (fe_track/ida_reduced_linear_solver.hpp). A successful step never
+    // shrinks h (eta_min_fx 0); it doubles when the estimate allows twice the step (eta ≥ 2,
+    // IDA's default threshold; eta_max 2), up to the coupling step (IDASetMaxStep). After an
+    // error test or a convergence failure h halves (IDA's defaults: 0.25 … 0.9 and 0.25).
+    check(IDASetEtaFixedStepBounds(s.ida, 0.0, 2.0), "IDASetEtaFixedStepBounds");
+    check(IDASetEtaMax(s.ida, 2.0), "IDASetEtaMax");
+    check(IDASetEtaLow(s.ida, 0.5), "IDASetEtaLow");
+    check(IDASetEtaMinErrFail(s.ida, 0.5), "IDASetEtaMinErrFail");
+    check(IDASetEtaConvFail(s.ida, 0.5), "IDASetEtaConvFail");
+    // A Newton matrix for the c_j it was built with: on this linear system Newton then
+    // converges in one iteration. KLU refactorises in place, so it keeps a matrix while c_j
+    // stays within 5 % (IDA's default 0.6–1.67 would keep the order-1 matrix at order 2, c_j
+    // × 1.5, for a second Newton iteration at every step). The reduced solver finds any
+    // earlier c_j among its factors, so it is set up at every change beyond round-off.
+    check(IDASetDeltaCjLSetup(s.ida, s.reduced ? 1e-6 : 0.05), "IDASetDeltaCjLSetup");
   }
   reset();
 }
@@ -350,24 +369,23 @@ void ImplicitTrackSolver::advance(double t_next_s) {
   s.ta = t_;
   s.tb = t_next_s;
   const double dt = t_next_s - t_;
+  double t_stop = t_next_s;
   if (settings_.step_control == IdaStepControl::coupling) {
     // Hold IDA's step at the coupling step (header): the first step and the largest one.
     if (s.fresh_start) check(IDASetInitStep(s.ida, dt), "IDASetInitStep");
-    // IDA keeps h while 1 < eta < 2 (eta the step ratio its error estimate allows): once cut
-    // below the coupling step it would stay there until eta >= 2. With eta_max_fx = 1 it
-    // grows back (up to the largest step) as soon as the estimate allows; it still shrinks
-    // wherever its error test asks (eta_min_fx = 1, IDA's default), so accuracy is IDA's own.
-    check(IDASetEtaFixedStepBounds(s.ida, 0.0, 1.0), "IDASetEtaFixedStepBounds");
-    // A Newton matrix for the c_j it was built with: on this linear system Newton then
-    // converges in one iteration. IDA's default keeps a matrix while c_j stays within
-    // 0.6–1.67 of it, so the change of order 1 -> 2 at a held step (c_j × 1.5) would cost a
-    // second Newton iteration (one more KLU solve) at every step from then on.
-    check(IDASetDeltaCjLSetup(s.ida, 0.05), "IDASetDeltaCjLSetup");
-    if (s.reduced) s.reduced->set_delta_cj(0.05);  // the same rule in the reduced solver
     if (s.max_step != dt) {
       check(IDASetMaxStep(s.ida, dt), "IDASetMaxStep");
       s.max_step = dt;
     }
+    // Where IDA's next step ends at the stop time up to round-off, stop exactly there (its own
+    // t_n + h): else IDA clamps h to (t_stop − t_n)(1 − 4u), c_j changes by 1e-16 and IDA
+    // restarts its Newton rate estimate, a second iteration for nothing. The coupler's time
+    // stays t_next_s; the two differ by less than 1e-6 Δt.
+    double tn = 0, h = 0;
+    if (!s.fresh_start && IDAGetCurrentTime(s.ida, &tn) == IDA_SUCCESS &&
+        IDAGetCurrentStep(s.ida, &h) == IDA_SUCCESS && h > 0 &&
+        std::abs(tn + h - t_next_s) <= 1e-6 * dt)
+      t_stop = tn + h;
   }
   s.fresh_start = false;
   if (s.need_ic) {
@@ -376,9 +394,9 @@ void ImplicitTrackSolver::advance(double t_next_s) {
       throw SolverFailure(fmt::format("IDACalcIC failed at t = {:.6g} s: {}", t_, s.last_error));
     s.need_ic = false;
   }
-  check(IDASetStopTime(s.ida, t_next_s), "IDASetStopTime");
+  check(IDASetStopTime(s.ida, t_stop), "IDASetStopTime");
   realtype tret = t_;
-  const int flag = IDASolve(s.ida, t_next_s, &tret, s.y, s.yp, IDA_NORMAL);
+  const int flag = IDASolve(s.ida, t_stop, &tret, s.y, s.yp, IDA_NORMAL);
   if (flag < 0)
     throw SolverFailure(fmt::format("IDA failed between t = {:.6g} s and {:.6g} s (flag {}): {}",
                                     t_, t_next_s, flag, s.last_error));
@@ -429,6 +447,7 @@ nlohmann::json ImplicitTrackSolver::report() const {
       {"gapped_supports", static_cast<long>(s.gaps.size())},
       {"rtol", settings_.rtol},
       {"atol_m", settings_.atol_m},
+      {"atol_m_per_s", settings_.atol_m_per_s},
       {"dt_s", last_dt_},
       {"steps", coupling_steps_},
       {"ida_steps", nsteps},
@@ -439,12 +458,16 @@ nlohmann::json ImplicitTrackSolver::report() const {
       {"ida_error_test_failures", netf},
       {"factorisations", factorisations},
       {"linear_solves", solves},
+      {"linear_solver_setups", klu ? s.factorisations : s.reduced->setups()},
+      {"factor_cache_hits", klu ? 0L : s.reduced->cache_hits()},
       {"factor_cpu_s", klu ? s.factor_cpu_s : s.reduced->factor_cpu_s()},
       {"solve_cpu_s", klu ? s.solve_cpu_s : s.reduced->solve_cpu_s()},
       {"per_coupling_step",
        {{"ida_steps", static_cast<double>(nsteps) * per},
         {"jacobian_evaluations", static_cast<double>(njac) * per},
         {"factorisations", static_cast<double>(factorisations) * per},
+        {"linear_solves", static_cast<double>(solves) * per},
+        {"error_test_failures", static_cast<double>(netf) * per},
         {"newton_iterations", static_cast<double>(nni) * per}}},
       {"matrix_nonzeros", klu ? static_cast<long>(s.jac_idx.size()) : s.reduced->nonzeros()},
   };

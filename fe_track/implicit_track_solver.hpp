@@ -43,7 +43,8 @@ namespace vti::fe {
 //             Newton matrix, re-factorised each time);
 //   coupling: first step and largest step = the coupling step, so on a linear track one IDA
 //             step per coupling step with one Newton matrix for as long as c_j holds; the
-//             error test still runs and cuts the step where accuracy needs it.
+//             error test still runs and cuts the step where accuracy needs it, by halving
+//             (and h doubles back), so the few c_j = α_k/h recur and their factors are kept.
 enum class IdaStepControl { adaptive, coupling };
 
 // How IDA's Newton system is solved (solver.implicit.linear_solver, docs/PHYSICS.md 1.2):
@@ -57,7 +58,13 @@ struct ImplicitSettings {
   // the hand-built 60E1 track: rtol 1e-6/atol 1e-10 took 22 steps per coupling step).
   // 1e-8 m is 1e-5 of a typical 1 mm rail deflection.
   double rtol = 1e-4;    // solver.implicit.rtol
-  double atol_m = 1e-8;  // solver.implicit.atol_m; velocities get atol_m × 1000 s⁻¹
+  double atol_m = 1e-8;  // solver.implicit.atol_m
+  // solver.implicit.atol_m_per_s, on velocities; default atol_m × 10⁴ s⁻¹: a mode at
+  // ω = 10⁴ s⁻¹ (1.6 kHz, the top of the wheel/rail range) with a velocity error of atol_m·ω
+  // is a displacement error of atol_m, so velocities are held no tighter than displacements
+  // up to there (docs/PHYSICS.md 1.2; with 1000 s⁻¹ coupled runs cut steps for velocity
+  // errors worth a tenth of atol_m at 1.6 kHz).
+  double atol_m_per_s = 1e-4;
   long max_num_steps = 100000;  // IDA steps per coupling step
   IdaStepControl step_control = IdaStepControl::coupling;  // solver.implicit.ida_step
   IdaLinearSolver linear_solver = IdaLinearSolver::cholmod_reduced;  // solver.implicit.linear_solver

@@ -88,6 +88,7 @@ fe::ImplicitSettings read_implicit_settings(const Scenario& sc) {
   fe::ImplicitSettings is;
   is.rtol = sc.positive("solver.implicit.rtol", is.rtol);
   is.atol_m = sc.positive("solver.implicit.atol_m", is.atol_m);
+  is.atol_m_per_s = sc.positive("solver.implicit.atol_m_per_s", 1e4 * is.atol_m);
   is.max_num_steps = sc.integer("solver.implicit.max_num_steps", is.max_num_steps);
   if (is.max_num_steps < 1) sc.fail("solver.implicit.max_num_steps", "a positive count");
   is.step_control = sc.choice("solver.implicit.ida_step", {"coupling", "adaptive"}, "coupling") ==

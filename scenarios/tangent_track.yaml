@@ -24,7 +24,7 @@ solver:
       threshold: 1.0e-6       # motion per 0.01 ms relative to the run's largest displacement
   implicit:
     rtol: 1.0e-4              # IDA relative tolerance
-    atol_m: 1.0e-8            # IDA absolute tolerance on displacements (velocities: ×1000 /s)
+    atol_m: 1.0e-8            # IDA absolute tolerance on displacements (velocities: ×1e4 /s, solver.implicit.atol_m_per_s)
     ida_step: coupling        # coupling: IDA's step held at the coupling step (dt_s) while its
                               # error test passes, one Newton matrix while c_j holds (default);
                               # adaptive: IDA's own step choice, as in the paper (same peaks to

@@ -62,6 +62,7 @@ fe::TrackSolverSettings settings(fe::Integrator integrator,
   ts.explicit_lumped.dt_s = kDt / 20;  // amplitude wobble ωh/2 = 5e-4
   ts.ida.rtol = 1e-8;
   ts.ida.atol_m = 1e-13;
+  ts.ida.atol_m_per_s = 1e-10;
   ts.newmark.dt_s = kDt / 2;
   return ts;
 }

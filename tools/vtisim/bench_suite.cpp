@@ -17,6 +17,8 @@
 
 #include "coupling/dds_settings.hpp"
 #include "coupling/dds_transport.hpp"
+#include "coupling/turnout_route.hpp"
+#include "fe_track/turnout_layout.hpp"
 #include "fe_track/static_preload.hpp"
 #include "fe_track/track_builder.hpp"
 #include "fe_track/track_solver_factory.hpp"
@@ -128,6 +130,39 @@ void register_contact_case(const vti::mbs::WheelsetContactModel& model, double m
   })->MinTime(min_time_s)->Repetitions(repeats)->Unit(benchmark::kMicrosecond);
 }
 
+// Two rails under one wheel: the turnout's through route at the stock -> switch rail transfer
+// (route position 11.7 m, coupling/turnout_route.hpp with the default turnout), the right
+// wheel searched on stock_right and switch_right as the route places them there, the left on
+// stock_left; lowered until the right wheel carries 50 kN on its rails.
+void register_two_rail_contact_case(const vti::mbs::WheelsetContactModel& model,
+                                    const vti::coupling::TurnoutRoute& route, double min_time_s,
+                                    int repeats) {
+  benchmark::RegisterBenchmark("contact_two_rails", [&model, &route](benchmark::State& state) {
+    std::array<vti::coupling::RailsNearWheel, 2> near;
+    const double s_m = 11.7;
+    for (int side = 0; side < 2; ++side) route.rails_near(side, s_m, near[side]);
+    if (near[1].touching < 2) {
+      state.SkipWithError("contact_two_rails: fewer than two rails under the right wheel");
+      return;
+    }
+    const std::array<std::span<const vti::mbs::RailPlacement>, 2> rails = {
+        std::span<const vti::mbs::RailPlacement>(near[0].placements.data(), near[0].touching),
+        std::span<const vti::mbs::RailPlacement>(near[1].placements.data(), near[1].touching)};
+    vti::mbs::WheelsetKinematics k;
+    k.speed_mps = 30;
+    k.spin_rad_s = 30 / 0.46;
+    k.yaw_rad = 1e-3;
+    double lo = -5e-3, hi = 3e-2;
+    for (int i = 0; i < 50; ++i) {
+      k.z_m = 0.5 * (lo + hi);
+      const double fz = -model.evaluate(k, {}, rails).wheel[1].force_on_rail_N.z();
+      (fz > 50e3 ? lo : hi) = k.z_m;
+    }
+    for (auto _ : state)
+      benchmark::DoNotOptimize(model.evaluate(k, {}, rails).force_on_wheelset_N.z());
+  })->MinTime(min_time_s)->Repetitions(repeats)->Unit(benchmark::kMicrosecond);
+}
+
 std::vector<CaseResult> run_google_benchmark_cases(bool quick) {
   const double min_time_s = quick ? 0.05 : 0.3;
   const int repeats = quick ? 3 : 7;
@@ -141,6 +176,12 @@ std::vector<CaseResult> run_google_benchmark_cases(bool quick) {
   setup.normal = vti::mbs::NormalMethod::semi_hertz;
   setup.tangential = vti::mbs::TangentialMethod::fastsim_strip;
   const vti::mbs::WheelsetContactModel contact(std::move(setup));
+  vti::coupling::TurnoutSectionSettings turnout_sections;
+  turnout_sections.cant_rad = std::atan(1.0 / 40);
+  const vti::fe::TurnoutParams turnout;
+  const vti::coupling::TurnoutRoute through(vti::fe::make_turnout_layout(turnout), turnout.geometry,
+                                            vti::coupling::TurnoutRouteName::through,
+                                            turnout_sections);
 
   TrackCase explicit_case(system, vti::fe::Integrator::explicit_lumped);
   TrackCase ida_case(system, vti::fe::Integrator::ida);
@@ -150,6 +191,7 @@ std::vector<CaseResult> run_google_benchmark_cases(bool quick) {
   register_track_case("ida_step", ida_case, min_time_s, repeats);
   register_track_case("newmark_step", newmark_case, min_time_s, repeats);
   register_contact_case(contact, min_time_s, repeats);
+  register_two_rail_contact_case(contact, through, min_time_s, repeats);
   CollectingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::ClearRegisteredBenchmarks();
@@ -157,9 +199,11 @@ std::vector<CaseResult> run_google_benchmark_cases(bool quick) {
       {"explicit_step", "per explicit step"},
       {"ida_step", "per 10 us coupling step"},
       {"newmark_step", "per 10 us coupling step"},
-      {"contact_tread", "per wheelset evaluation (2 wheels)"}};
+      {"contact_tread", "per wheelset evaluation (2 wheels)"},
+      {"contact_two_rails", "per wheelset evaluation (2 wheels; right on stock + switch rail)"}};
   std::vector<CaseResult> out;
-  for (const char* name : {"explicit_step", "ida_step", "newmark_step", "contact_tread"})
+  for (const char* name :
+       {"explicit_step", "ida_step", "newmark_step", "contact_tread", "contact_two_rails"})
     out.push_back({name, units.at(name), "cpu", "google-benchmark", reporter.cpu_s.at(name)});
   return out;
 }
@@ -230,6 +274,39 @@ CaseResult coupling_case(const std::string& name, const std::vector<std::string>
   return c;
 }
 
+// The turnout's switch window (scenarios/turnout_through.yaml, through route at 133 km/h), the
+// leading wheelset from x = 11.45 m so that it meets the stock -> switch rail transfer (11.7 m)
+// within the full set's 0.01 s; --quick runs 2 ms of it (the name says which). One run per
+// repeat; per coupling step: the CPU time of the run's loop, summed over its phases, which
+// for the standard approach over DDS holds both processes' (runs/coupled_run.cpp).
+CaseResult turnout_window_case(const std::string& mode_name, const std::vector<std::string>& mode,
+                               const BenchSuiteOptions& o, const std::filesystem::path& work) {
+  using namespace vti::runs;
+  const int repeats = o.quick ? 2 : 3;
+  const std::string window_ms = o.quick ? "2" : "10";
+  const std::string name = "turnout_switch_" + window_ms + "ms_" + mode_name;
+  CaseResult c{name, "per coupling step (CPU of all processes, " + window_ms + " ms of the switch window)",
+               "cpu", "vtisim", {}};
+  for (int i = 0; i < repeats; ++i) {
+    const auto out = work / (name + std::to_string(i));
+    std::vector<std::string> argv{this_executable().string(), "run", o.turnout_scenario.string(),
+                                  "--window", "switch",
+                                  "--set", "vehicle.start_position_m=11.45",
+                                  "--set", "end_time_s=" + window_ms + "e-3"};
+    argv.insert(argv.end(), mode.begin(), mode.end());
+    argv.insert(argv.end(), {"--quiet", "--out", out.string()});
+    const auto report = run_processes({{name, argv, {}, out.string() + ".log"}});
+    if (!report.ok())
+      throw std::runtime_error("bench " + name + ": " + report.summary() + " (see " +
+                               out.string() + ".log)");
+    const auto r = nlohmann::json::parse(std::ifstream(out / "report.json"));
+    double loop = 0;
+    for (const auto& [phase, p] : r.at("phases").items()) loop += p.at("cpu_s").get<double>();
+    c.per_unit_s.push_back(loop / r.at("steps").get<double>());
+  }
+  return c;
+}
+
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
   char buf[32];
@@ -243,6 +320,9 @@ nlohmann::json run_bench_suite(const BenchSuiteOptions& o) {
   if (!std::filesystem::exists(o.vehicle_scenario))
     throw std::runtime_error("bench: the coupling cases' scenario '" +
                              o.vehicle_scenario.string() + "' does not exist (--scenario FILE)");
+  if (!std::filesystem::exists(o.turnout_scenario))
+    throw std::runtime_error("bench: the turnout cases' scenario '" + o.turnout_scenario.string() +
+                             "' does not exist (--turnout-scenario FILE)");
   const auto work = std::filesystem::temp_directory_path() /
                     ("vtisim_bench_suite_" + std::to_string(getpid()));
   std::filesystem::create_directories(work);
@@ -261,6 +341,14 @@ nlohmann::json run_bench_suite(const BenchSuiteOptions& o) {
                                 {"--mode", "standard", "--transport", "inprocess"}, o, work));
   cases.push_back(coupling_case("coupling_step_standard_dds",
                                 {"--mode", "standard", "--transport", "dds"}, o, work));
+  cases.push_back(turnout_window_case(
+      "new_mc20", {"--mode", "new", "--set", "solver.mass_scaling.max_added_mass_kg=20"}, o, work));
+  cases.push_back(turnout_window_case("standard_ida_dds",
+                                      {"--mode", "standard", "--transport", "dds"}, o, work));
+  cases.push_back(turnout_window_case(
+      "newmark_inprocess",
+      {"--mode", "standard", "--transport", "inprocess", "--set", "solver.implicit.method=newmark"},
+      o, work));
   nlohmann::json list = nlohmann::json::array();
   for (const auto& c : cases) list.push_back(to_json(c));
   return {{"format", "vtisim-bench-1"},

@@ -11,6 +11,11 @@
 //   coupling_step_new             per coupling step        `vtisim run --mode new` children
 //   coupling_step_standard_inprocess  per coupling step    `--mode standard --transport inprocess`
 //   coupling_step_standard_dds    per coupling step        `--mode standard` (two processes)
+//   contact_two_rails             per wheelset evaluation  Google Benchmark (the turnout's stock
+//                                                          and switch rail under one wheel)
+//   turnout_switch_{10,2}ms_new_mc20, _standard_ida_dds, _newmark_inprocess
+//                                 per coupling step (CPU)  `vtisim run` of the turnout's switch
+//                                                          window: 10 ms, 2 ms with --quick
 // The track cases use the default tangent track (10,452 dofs) under a bogie's loads from
 // static equilibrium; the coupling cases scenarios/vehicle_tangent_fe.yaml.
 // Every case is repeated; each repeat gives one time per unit, and the file keeps their median,
@@ -34,6 +39,7 @@ namespace vtisim {
 struct BenchSuiteOptions {
   bool quick = false;
   std::filesystem::path vehicle_scenario;  // for the coupling cases
+  std::filesystem::path turnout_scenario;  // for the turnout window cases
 };
 
 nlohmann::json run_bench_suite(const BenchSuiteOptions& options);

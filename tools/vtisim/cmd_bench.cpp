@@ -21,6 +21,7 @@ struct BenchArgs {
   std::vector<std::string> compare;
   double threshold = 1.25;
   std::string scenario = VTI_SOURCE_DIR "/scenarios/vehicle_tangent_fe.yaml";
+  std::string turnout_scenario = VTI_SOURCE_DIR "/scenarios/turnout_through.yaml";
 };
 
 nlohmann::json read_bench_file(const std::string& file) {
@@ -51,6 +52,9 @@ const CommandRegistration reg{CommandSpec{
           ->capture_default_str();
       cmd.add_option("--scenario", a->scenario, "--out: the coupling cases' scenario")
           ->capture_default_str();
+      cmd.add_option("--turnout-scenario", a->turnout_scenario,
+                     "--out: the turnout switch-window cases' scenario")
+          ->capture_default_str();
       out->excludes(cmp);
       return [a, out, cmp]() -> int {
         if (cmp->count() > 0) {
@@ -66,7 +70,7 @@ const CommandRegistration reg{CommandSpec{
         if (out->count() == 0)
           throw std::runtime_error("give a subcommand (vtisim bench --help), --out FILE.json or "
                                    "--compare BASE.json NEW.json");
-        const nlohmann::json result = run_bench_suite({a->quick, a->scenario});
+        const nlohmann::json result = run_bench_suite({a->quick, a->scenario, a->turnout_scenario});
         vti::runs::write_json_file(a->out, result);
         for (const auto& c : result["cases"])
           std::printf("%-34s median %10.4g us  (min %.4g, max %.4g; %s, %s, %d repeats)\n",
