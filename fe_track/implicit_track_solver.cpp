@@ -319,6 +319,9 @@ ImplicitTrackSolver::ImplicitTrackSolver(const TrackSystem& system, const Implic
     check(IDASetEtaLow(s.ida, 0.5), "IDASetEtaLow");
     check(IDASetEtaMinErrFail(s.ida, 0.5), "IDASetEtaMinErrFail");
     check(IDASetEtaConvFail(s.ida, 0.5), "IDASetEtaConvFail");
+    // Twice IDA's 10 failures in a row, so that halving reaches as far down as its quartering.
+    check(IDASetMaxErrTestFails(s.ida, 20), "IDASetMaxErrTestFails");
+    check(IDASetMaxConvFails(s.ida, 20), "IDASetMaxConvFails");
     // A Newton matrix for the c_j it was built with: on this linear system Newton then
     // converges in one iteration. KLU refactorises in place, so it keeps a matrix while c_j
     // stays within 5 % (IDA's default 0.6–1.67 would keep the order-1 matrix at order 2, c_j

@@ -42,27 +42,46 @@ const nlohmann::json& ida_run() {
 
 }  // namespace
 
+namespace {
+struct Counts {
+  double ida_steps, solves;
+  long factorisations, setups, error_test_failures;
+};
+Counts counts(const nlohmann::json& r) {
+  const auto& t = r["track"];
+  const double n = t["steps"].get<double>();
+  Counts c{t["ida_steps"].get<double>() / n, t["linear_solves"].get<double>() / n,
+           t["factorisations"].get<long>(), t["linear_solver_setups"].get<long>(),
+           t["ida_error_test_failures"].get<long>()};
+  std::printf("per coupling step: %.4f IDA steps, %.4f solves; %ld factorisations in all, %ld "
+              "setups, %ld error test failures\n",
+              c.ida_steps, c.solves, c.factorisations, c.setups, c.error_test_failures);
+  return c;
+}
+}  // namespace
+
 TEST(IdaCoupledRun, HoldsTheCouplingStepAndFactorisesAFewTimesInAll) {
   const nlohmann::json& r = ida_run();
   ASSERT_FALSE(r.is_null());
-  const auto& t = r["track"];
-  ASSERT_EQ(t["ida_step"], "coupling");
-  ASSERT_EQ(t["linear_solver"], "cholmod_reduced");
-  const double steps = t["steps"].get<double>();
-  const double ida_steps = t["ida_steps"].get<double>() / steps;
-  const double factorisations = t["factorisations"].get<double>() / steps;
-  const double solves = t["linear_solves"].get<double>() / steps;
-  std::printf("per coupling step: %.4f IDA steps, %.5f factorisations (%ld in all, %ld setups, "
-              "%ld from the cache), %.4f solves, %ld error test failures\n",
-              ida_steps, factorisations, t["factorisations"].get<long>(),
-              t["linear_solver_setups"].get<long>(), t["factor_cache_hits"].get<long>(), solves,
-              t["ida_error_test_failures"].get<long>());
-  // Measured (3,000 coupling steps): MEASURED. The bounds would catch a return to
-  // refactorising at every change of h (then about one factorisation per error test failure
-  // and per regrowth, > 0.01 per coupling step) or a step that no longer grows back.
-  EXPECT_LE(t["factorisations"].get<long>(), 12);
-  EXPECT_LT(ida_steps, 1.2);
-  EXPECT_LT(solves, 1.3);
+  ASSERT_EQ(r["track"]["ida_step"], "coupling");
+  ASSERT_EQ(r["track"]["linear_solver"], "cholmod_reduced");
+  // Default tolerances, 3,000 coupling steps. Measured: 1.0000 IDA steps and 1.0050 solves per
+  // coupling step, 2 factorisations (order 1 and 2 at the coupling step), no error test
+  // failure. A third factorisation means a c_j outside the halving/doubling set.
+  const Counts c = counts(r);
+  EXPECT_LE(c.factorisations, 2);
+  EXPECT_LT(c.ida_steps, 1.005);
+  EXPECT_LT(c.solves, 1.01);
+  // The velocity tolerance of before (1e-5 m/s) makes the error test cut steps. Measured: 3
+  // error test failures, 20 setups served by 6 factorisations, 1.029 IDA steps per coupling
+  // step. Refactorising at every setup (the solver before) would be 20; a step that did not
+  // double back would keep about 2 IDA steps per coupling step.
+  TempDir dir("ida_coupled_strict");
+  const Counts strict = counts(run(" --set solver.implicit.atol_m_per_s=1e-5", dir, "strict"));
+  EXPECT_GT(strict.error_test_failures, 0);
+  EXPECT_LE(strict.factorisations, 7);
+  EXPECT_GT(strict.setups, 2 * strict.factorisations);
+  EXPECT_LT(strict.ida_steps, 1.05);
 }
 
 TEST(IdaCoupledRun, PeakRailDeflectionAndWheelForceAgreeWithNewmark) {
@@ -79,8 +98,10 @@ TEST(IdaCoupledRun, PeakRailDeflectionAndWheelForceAgreeWithNewmark) {
               "Newmark %.9g N (%.3g)\n",
               dz_ida, dz_nm, dz_ida / dz_nm - 1, Q_ida, Q_nm, Q_ida / Q_nm - 1);
   // Two second-order integrators of the same consistent-mass track at the same coupling step
-  // (IDA's BDF2 under its error test, Newmark's trapezoidal rule). Measured: MEASURED. The
-  // 0.1 % asked of the standard approach (issue 10) is the bound on the deflection.
-  EXPECT_NEAR(dz_ida / dz_nm, 1.0, 1e-3);
-  EXPECT_NEAR(Q_ida / Q_nm, 1.0, 1e-3);
+  // (IDA's BDF2 under its error test, Newmark's trapezoidal rule). Measured: deflection
+  // −8.1e-7, peak Q 1.2e-5. Bounds 3e-6 and 5e-5, well inside the 0.1 % asked of the
+  // standard approach (issue 10); IDA before this change differed by 5.6e-4 (deflection) and
+  // 7.2e-3 (Q) on the turnout's switch window.
+  EXPECT_NEAR(dz_ida / dz_nm, 1.0, 3e-6);
+  EXPECT_NEAR(Q_ida / Q_nm, 1.0, 5e-5);
 }

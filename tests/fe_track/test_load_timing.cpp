@@ -130,9 +130,10 @@ TEST(LoadTiming, EveryIntegratorFollowsTheRampToTheNewLoads) {
   EXPECT_LT(e_ida, 2e-5);
   EXPECT_LT(e_newmark, 2e-4);
   // IDA with its step held at the coupling step (ida_step: coupling): a successful step is
-  // never shrunk, so at rtol 1e-8 its local errors run up to the tolerance instead of half
-  // of it: measured 9.3e-5, 9x adaptive's. Bound 1.5x that; still below the timing errors.
-  EXPECT_LT(e_ida_held, 1.5e-4);
+  // never shrunk, but h doubles back only when the estimate allows twice the step, so at rtol
+  // 1e-8 its error stays near adaptive's: measured 1.0e-5 (9.3e-5 when h grew back at any
+  // estimate below the tolerance). Bound 2x that; still far below the timing errors.
+  EXPECT_LT(e_ida_held, 2e-5);
 }
 
 TEST(LoadTiming, AnotherConventionIsMeasurablyDifferent) {
