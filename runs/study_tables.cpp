@@ -189,7 +189,9 @@ std::vector<TextTable> study_text_tables(const Study& s) {
                          percent(row.difference.max_rel_force_pct)});
     } else {
       const std::string method =
-          (r.track_solver == "ida" ? std::string("IDA + KLU") : std::string("Newmark + CHOLMOD")) +
+          (r.track_solver != "ida"       ? std::string("Newmark + CHOLMOD")
+           : r.linear_solver == "klu"    ? std::string("IDA + KLU")
+                                         : std::string("IDA + reduced CHOLMOD solve")) +
           (r.kind == "moving_loads" ? ", moving loads"
            : r.transport == "dds"   ? ", own process, DDS exchange"
                                     : ", in the vehicle's loop");
