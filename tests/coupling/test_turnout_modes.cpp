@@ -83,9 +83,12 @@ void expect_modes_agree(const std::string& scenario, double end_time_s, const st
 
 TEST(TurnoutModes, ThroughCrossingNewAndStandardAgreeOnTheNoseImpact) {
   // 133 km/h, 5 ms (x = 41.62 .. 41.80 m): 1R lands on the nose at x ≈ 41.76 m. Measured: peak
-  // Q 200.2 (new) against 200.5 kN (standard), −0.16 %; nose deflection 0.590 against
-  // 0.591 mm, −0.17 %. Bounds 0.35 %, about twice the measured (the runs are deterministic).
-  expect_modes_agree("turnout_through.yaml", 0.005, "1R", 0.0035, 0.0035);
+  // Q 200.2 (new) against 200.9 kN (standard), −0.36 %; nose deflection 0.590 against
+  // 0.592 mm, −0.26 %. With IDA's earlier velocity tolerance (1e-5 m/s instead of the
+  // default 1e-4, solver.implicit.atol_m_per_s) the standard run gave 200.5 kN (−0.16 %): the
+  // difference is IDA's error control on the impact. Bounds 0.5 %, 1.4 and 1.9 times the
+  // measured (the runs are deterministic), inside the 1 % of issue 8.
+  expect_modes_agree("turnout_through.yaml", 0.005, "1R", 0.005, 0.005);
 }
 
 TEST(TurnoutModes, DivergingCrossingNewAndStandardAgreeOnTheNoseImpact) {
@@ -100,11 +103,12 @@ TEST(TurnoutModes, DivergingCrossingNewAndStandardAgreeOnTheNoseImpact) {
 TEST(TurnoutModes, VoidedCrossingNewAndStandardAgreeOnTheNoseImpact) {
   // The four voided bearers under the nose (3 mm gaps, TURNOUT.md 6) in both track solvers'
   // force laws (explicit: its force loop; IDA: its residual and Jacobian). 133 km/h, 5 ms.
-  // Measured: peak Q 234.2 against 234.4 kN, −0.08 % (17 % above the supported through
+  // Measured: peak Q 234.2 against 235.2 kN, −0.41 % (17 % above the supported through
   // track's 200 kN: the hanging nose lets the wheel fall further); nose deflection 1.579
-  // against 1.580 mm, −0.06 %. Bounds 0.2 %.
+  // against 1.580 mm, −0.11 %. With IDA's velocity tolerance at 1e-5 m/s: −0.08 % and −0.06 %
+  // (see the through case). Bounds 0.5 % and 0.2 %.
   NosePeaks s;
-  expect_modes_agree("turnout_through_voided.yaml", 0.005, "1R", 0.002, 0.002, &s);
+  expect_modes_agree("turnout_through_voided.yaml", 0.005, "1R", 0.005, 0.002, &s);
   ASSERT_FALSE(s.report.is_null());
   EXPECT_GT(s.report.at("track").at("gapped_supports").get<int>(), 0);
 }
