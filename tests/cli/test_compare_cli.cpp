@@ -76,15 +76,22 @@ TEST(CliCompare, ShortTangentStudyWritesTablesFiguresAndAPageABrowserShows) {
   // two runs at a time, so the test stays well under a minute on a loaded machine.
   auto r = run_vtisim("compare " + kVehicleScenario +
                       " --set end_time_s=0.0005 --set vehicle.start_position_m=33"
-                      " --mass-scaling 0,100 --jobs 2 --quiet --out " + out.string());
+                      " --mass-scaling 0,100 --subcycled --jobs 2 --quiet --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
 
   const auto table = nlohmann::json::parse(slurp(out / "table.json"));
-  ASSERT_EQ(table["rows"].size(), 4u);
+  ASSERT_EQ(table["rows"].size(), 5u);
   std::set<std::string> names;
   for (const auto& row : table["rows"]) names.insert(row["name"].get<std::string>());
   EXPECT_EQ(names, (std::set<std::string>{"standard", "implicit-inprocess", "new-mc0",
-                                          "new-mc100"}));
+                                          "new-mc100", "new-subcycled"}));
+  // --subcycled: the unscaled multi-rate run, flagged; it integrates the same unscaled physics
+  // as new-mc0 and agrees with the standard run as closely: measured 0.0010 % (new-mc0
+  // 0.0008 %, new-mc100 0.013 %), so 0.005 % catches a run that was mass-scaled.
+  EXPECT_EQ(table["rows"][4]["name"], "new-subcycled");
+  EXPECT_EQ(table["rows"][4]["subcycling"], true);
+  EXPECT_EQ(table["rows"][2]["subcycling"], false);
+  EXPECT_LT(table["rows"][4]["max_rel_displacement_diff_pct"].get<double>(), 0.005);
   EXPECT_EQ(table["rows"][0]["track_solver"], "ida");
   EXPECT_EQ(table["rows"][1]["track_solver"], "newmark");
   EXPECT_EQ(table["rows"][2]["track_solver"], "explicit");
@@ -126,7 +133,7 @@ TEST(CliCompare, ShortTangentStudyWritesTablesFiguresAndAPageABrowserShows) {
   EXPECT_EQ(seen["images"], 3);
   EXPECT_EQ(seen["loaded"], 3);
   EXPECT_EQ(seen["tables"], 2);
-  EXPECT_EQ(seen["rows"], 4);  // 2 references + 2 new-approach rows
+  EXPECT_EQ(seen["rows"], 5);  // 2 references + 3 new-approach rows (m_c 0, 100, subcycled)
 }
 
 TEST(CliCompare, FromBuildsAStudyOfOneCaseAndRefusesMixedScenarios) {
