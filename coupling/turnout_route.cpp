@@ -201,6 +201,12 @@ double TurnoutRoute::interpolate(const std::vector<double>& S, const std::vector
   return v[i - 1] + t * (v[i] - v[i - 1]);
 }
 
+double TurnoutRoute::blade_lowering_m(double width_m) const {
+  const double rise = (settings_.blade_full_height_width_m - width_m) /
+                      (settings_.blade_full_height_width_m - blade_tip_m_);
+  return settings_.blade_tip_lowering_m * std::clamp(rise, 0.0, 1.0);
+}
+
 double TurnoutRoute::eta_at(const RouteRail& rr, double s) const {
   return interpolate(rr.s_route, rr.eta, s);
 }
@@ -256,9 +262,7 @@ void TurnoutRoute::rails_near(int side, double s, RailsNearWheel& out) const {
         // rail's gauge face: its head is the gap between the two (TURNOUT.md 3, 8).
         const double gap = eta_at(rails[rr.stock], s) - axis;
         width = std::clamp(gap, blade_tip_m_, nominal_width_m_);
-        const double rise = (settings_.blade_full_height_width_m - width) /
-                            (settings_.blade_full_height_width_m - blade_tip_m_);
-        lowering = settings_.blade_tip_lowering_m * std::clamp(rise, 0.0, 1.0);
+        lowering = blade_lowering_m(width);
       } else if (rr.kind == Kind::nose) {
         // The V between the two running faces, its axis on the bisector (TURNOUT.md 4, 8).
         width = nose_tip_width_m_ + 2 * sigma * tan_half_alpha_;
@@ -279,9 +283,7 @@ void TurnoutRoute::rails_near(int side, double s, RailsNearWheel& out) const {
                                       nominal_width_m_);
           check_face = axis - e_m_ + w;
           head_width = w;
-          const double rise = (settings_.blade_full_height_width_m - w) /
-                              (settings_.blade_full_height_width_m - blade_tip_m_);
-          blade_lowering = settings_.blade_tip_lowering_m * std::clamp(rise, 0.0, 1.0);
+          blade_lowering = blade_lowering_m(w);
         }
         if (check_face < G2 - settings_.window_inside_m || check_face > G2) continue;
         const std::size_t i = next();

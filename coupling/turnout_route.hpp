@@ -121,6 +121,9 @@ class TurnoutRoute {
   void place(RailNearWheel& r, mbs::RailPlacement& p, double eta_face, double width,
              double lowering) const;
   double eta_at(const RouteRail& rr, double s) const;
+  // A switch blade's head lowering at head width w (TURNOUT.md 8): blade_tip_lowering_m at the
+  // tip, none from blade_full_height_width_m on; the open blade is lowered as the closed one.
+  double blade_lowering_m(double width_m) const;
   static double interpolate(const std::vector<double>& S, const std::vector<double>& v, double s);
 
   TurnoutRouteName route_;
