@@ -234,17 +234,23 @@ struct DdsExchange::Impl {
     mine.pid = getpid();
     mine.host = host.data();
     mine.peer_seen = false;
+    std::string my_refusal = handshake.refusal;
+    mine.refusal = my_refusal.data();
     check(dds_write(hs_writer, &mine), "publishing the handshake");
 
     // Done when this side has the peer's handshake and the peer has confirmed (peer_seen)
     // that it has this side's. A refusal waits for that confirmation too (at most a few
     // seconds), so both sides refuse with both values instead of one timing out.
-    auto deadline = after_seconds(settings.startup_timeout_s);
+    // A side that refuses to run waits only a few seconds for a peer to tell: the peer may
+    // not be started yet, and then waits out its own startup_timeout_s as before.
+    auto deadline = after_seconds(handshake.refusal.empty()
+                                      ? settings.startup_timeout_s
+                                      : std::min(settings.startup_timeout_s, 3.0));
     dds_entity_t ws = check(dds_create_waitset(participant), "creating the waitset");
     dds_entity_t cond = check(dds_create_readcondition(hs_reader, DDS_ANY_STATE), "condition");
     check(dds_waitset_attach(ws, cond, 0), "waitset attach");
     bool have_peer = false, peer_has_mine = false;
-    std::string refusal;
+    std::string refusal = handshake.refusal;
     while (!(have_peer && peer_has_mine)) {
       void* buf[1] = {nullptr};
       dds_sample_info_t info;
@@ -261,11 +267,19 @@ struct DdsExchange::Impl {
                                  peer_hs->vtisim_version};
             peer_desc = fmt::format("{} process {} on {}", role_name(their_role),
                                     static_cast<long long>(peer_hs->pid), peer_hs->host);
-            try {
-              check_handshake(role, handshake, their_role, theirs, peer_desc);
-            } catch (const ExchangeError& e) {
-              refusal = e.what();
+            const std::string their_refusal = peer_hs->refusal ? peer_hs->refusal : "";
+            if (!refusal.empty()) {
+              // This side refuses: the peer has its reason once it confirms (peer_seen).
+            } else if (!their_refusal.empty()) {
+              refusal = fmt::format("the {} refuses to run: {}", peer_desc, their_refusal);
               deadline = std::min(deadline, after_seconds(3.0));
+            } else {
+              try {
+                check_handshake(role, handshake, their_role, theirs, peer_desc);
+              } catch (const ExchangeError& e) {
+                refusal = e.what();
+                deadline = std::min(deadline, after_seconds(3.0));
+              }
             }
           }
         }

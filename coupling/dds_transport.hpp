@@ -8,6 +8,8 @@
 //                  peer's (startup_timeout_s) and refuses a different scenario hash, coupling
 //                  step or vtisim version (both values in the message); then waits until the
 //                  data topics are matched both ways, so no sample of step 0 can be lost.
+//                  A side that refuses to run (HandshakeInfo::refusal) tells the peer in its
+//                  handshake, so the peer stops at once with the reason.
 //   2. every step  vehicle: send_loads(n, t, loads); states = receive_states(n)
 //                  track:   loads = receive_loads(n) (nullopt: the vehicle finished);
 //                           ... advance ...; send_states(n, t + dt, states)
@@ -53,6 +55,10 @@ struct HandshakeInfo {
   std::string scenario_hash;  // Scenario::hash_hex()
   double coupling_dt_s = 0;
   std::string vtisim_version = VTISIM_VERSION;
+  // Non-empty: this side will not run, and why. It publishes this in its handshake and
+  // waits at most a few seconds for a peer to read it; the constructor then throws it as an
+  // ExchangeError and the peer's throws "the <role> process ... refuses to run: <why>".
+  std::string refusal = "";
 };
 
 // One side's handshake and the peer's, compared: throws ExchangeError naming every field

@@ -310,6 +310,27 @@ class RunCheckpoints {
   std::int64_t previous_own_step_ = -1;
 };
 
+// A peer process's checkpoints; if it refuses to resume (its part missing, another run's),
+// it says why in its DDS handshake before it exits, so that the other process, which may
+// have all its parts, stops at once with this reason instead of waiting out
+// coupling.dds.startup_timeout_s for a peer that is gone.
+RunCheckpoints peer_checkpoints_or_tell_peer(const Scenario& s, const CoupledSettings& c,
+                                             const PeerProcessOptions& options, PeerRole role,
+                                             const DdsSettings& dds) {
+  try {
+    return RunCheckpoints(s, c, options.out_dir, options.checkpoint, false);
+  } catch (const InputError& e) {
+    HandshakeInfo refusing{s.hash_hex(), c.schedule.zones.base_dt_s()};
+    refusing.refusal = e.what();
+    try {
+      DdsExchange tell(role, dds, refusing);
+    } catch (const ExchangeError&) {
+      // Expected: the handshake ends with this side's own refusal (or the peer's answer).
+    }
+    throw;
+  }
+}
+
 int run_in_one_process(const Scenario& s, const CoupledSettings& c, const RunOptions& options) {
   RunClock clock;
   VehicleSide vehicle = make_vehicle_side(s);
@@ -494,7 +515,7 @@ int run_mbs_process(const Scenario& s, const PeerProcessOptions& options) {
   // Checkpoints: the vehicle's part (vehicle and output rows) after the track has written its
   // own for the same step (before answering it), then the manifest. A resume is checked
   // before the peer is waited for.
-  RunCheckpoints ckpt(s, c, options.out_dir, options.checkpoint, false);
+  RunCheckpoints ckpt = peer_checkpoints_or_tell_peer(s, c, options, PeerRole::vehicle, dds);
   DdsVehicleEndpoint endpoint(dds, {s.hash_hex(), c.schedule.zones.base_dt_s()});
   DdsExchange& exchange = endpoint.exchange();
   RunObserver observer(recorder, progress);
@@ -577,7 +598,8 @@ int run_track_process(const Scenario& s, const PeerProcessOptions& options) {
   std::error_code ec;
   std::filesystem::remove(report_file, ec);
   PhaseTimes times;
-  RunCheckpoints ckpt(s, c, options.out_dir, options.checkpoint, false);  // before the peer
+  // Before the peer is waited for.
+  RunCheckpoints ckpt = peer_checkpoints_or_tell_peer(s, c, options, PeerRole::track, dds);
   DdsTrackEndpoint endpoint(dds, {s.hash_hex(), c.schedule.zones.base_dt_s()});
   DdsExchange& exchange = endpoint.exchange();
   std::int64_t steps = 0;

@@ -42,12 +42,23 @@ OutputLock::~OutputLock() {
   if (fd_ >= 0) close(fd_);  // releases the lock
 }
 
-ClaimedOutputDir::ClaimedOutputDir(const std::filesystem::path& dir) : lock_(dir) {
-  for (const char* name : {"report.json", "track_report.json"}) {
+const std::vector<std::filesystem::path>& earlier_run_outputs() {
+  // report.json first: it marks a complete run, so it goes before anything else.
+  static const std::vector<std::filesystem::path> names = {
+      "report.json", "track_report.json", "wheels.csv", "contacts.csv", "track.pvd", "track",
+      "mbs.log",     "track.log",         "fig_wheels.png", "fig_wheels.svg", "checkpoint"};
+  return names;
+}
+
+ClaimedOutputDir::ClaimedOutputDir(const std::filesystem::path& dir, Start start) : lock_(dir) {
+  const auto& names = earlier_run_outputs();
+  const std::size_t count = start == Start::fresh ? names.size() : 2;  // resume: the reports
+  for (std::size_t i = 0; i < count; ++i) {
     std::error_code ec;
-    std::filesystem::remove(dir / name, ec);
+    std::filesystem::remove_all(dir / names[i], ec);
     if (ec)
-      throw InputError("cannot remove the earlier '" + (dir / name).string() + "': " + ec.message());
+      throw InputError("cannot remove the earlier run's '" + (dir / names[i]).string() +
+                       "': " + ec.message());
   }
 }
 

@@ -4,6 +4,7 @@
 // by a killed run never blocks the next one). A second run into the same folder is refused,
 // naming the folder and the pid written in the lock file.
 #include <filesystem>
+#include <vector>
 
 namespace vti::runs {
 
@@ -21,12 +22,20 @@ class OutputLock {
 // What `vtisim run` does first, before the scenario is even read: takes the folder's lock and
 // removes an earlier run's report.json and track_report.json (a new-mode run writes no track
 // report), so that a run failing in its set-up leaves nothing that could pass for its result.
+// A fresh run (not a resume) also removes every other output an earlier run writes there
+// (earlier_run_outputs()): its wheels.csv, contacts.csv, ParaView series, the peers' logs,
+// its figure and its checkpoint, which belong to that run and would otherwise sit beside this
+// one's; files the run does not write are left alone. A resume keeps them: it continues them.
 class ClaimedOutputDir {
  public:
-  explicit ClaimedOutputDir(const std::filesystem::path& dir);
+  enum class Start { fresh, resume };
+  ClaimedOutputDir(const std::filesystem::path& dir, Start start);
 
  private:
   OutputLock lock_;
 };
+
+// The files and folders (relative to the output folder) a `vtisim run` writes.
+const std::vector<std::filesystem::path>& earlier_run_outputs();
 
 }  // namespace vti::runs

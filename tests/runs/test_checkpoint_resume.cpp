@@ -368,9 +368,21 @@ TEST(CheckpointResume, TwoFolderStandardRunResumesOnceThePartsAreCopied) {
   EXPECT_NE(b.exit_code, 0);
   EXPECT_NE(b.err.find("no track part (step_*.track.bin)"), std::string::npos) << b.err;
 
-  // Each host's parts copied to the other (README, "The standard approach on two machines").
+  // Only the track's parts copied: the vehicle process could resume, the track process
+  // refuses. The vehicle process stops at once with the track's reason, read from its
+  // handshake (before, it waited out the default startup timeout of 60 s and then said no track
+  // process answered).
   for (const auto& name : parts(track_dir))
     std::filesystem::copy_file(track_dir / "checkpoint" / name, mbs_dir / "checkpoint" / name);
+  EXPECT_EQ(both(" --resume", ""), 3);  // both failed (startup_timeout_s: its default, 60 s)
+  const std::string mbs_err = slurp(dir.path / "mbs.err");
+  EXPECT_NE(mbs_err.find("refuses to run: "), std::string::npos) << mbs_err;
+  EXPECT_NE(mbs_err.find("but no vehicle part (step_*.vehicle.bin)"), std::string::npos) << mbs_err;
+  EXPECT_EQ(mbs_err.find("answered the handshake"), std::string::npos) << mbs_err;
+  EXPECT_NE(slurp(dir.path / "track.err").find("no vehicle part"), std::string::npos)
+      << slurp(dir.path / "track.err");
+
+  // Each host's parts copied to the other (README, "The standard approach on two machines").
   for (const auto& name : parts(mbs_dir))
     if (name.find(".vehicle.") != std::string::npos)
       std::filesystem::copy_file(mbs_dir / "checkpoint" / name, track_dir / "checkpoint" / name);

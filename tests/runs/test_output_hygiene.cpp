@@ -1,7 +1,8 @@
 // Issue 12, item 8: what a run leaves in its output folder when it does not finish. SIGINT or
 // SIGTERM to a single-process run leaves no NAME.partial; a run that fails in its set-up
-// removes the previous report.json first; a run into a standard run's folder removes its
-// stale track_report.json; a second run into a folder in use is refused (flock on
+// removes the previous run's report.json and every other output of it first (wheels.csv,
+// ...); a run into a standard run's folder removes its stale track_report.json and the peers'
+// logs, and leaves files no run writes; a second run into a folder in use is refused (flock on
 // DIR/.vtisim.lock, released by the kernel however the first run ends).
 #include <gtest/gtest.h>
 
@@ -113,10 +114,14 @@ TEST(OutputHygiene, SetUpFailureRemovesThePreviousReport) {
   ASSERT_TRUE(std::filesystem::exists(out / "report.json"));
   // An unknown key (found at the end of the set-up) and a malformed scenario file (found
   // before anything is read): either way the old report is gone.
+  ASSERT_TRUE(std::filesystem::exists(out / "wheels.csv"));
   auto bad_key = run_vtisim(kRunTangent + " --set end_time_s=0.001 --set solver.dtt_s=1 --quiet --out " +
                             out.string());
   EXPECT_EQ(bad_key.exit_code, 1);
   EXPECT_FALSE(std::filesystem::exists(out / "report.json"));
+  // The earlier run's results go with its report: a wheels.csv left beside a failed run
+  // would pass for this run's.
+  EXPECT_FALSE(std::filesystem::exists(out / "wheels.csv"));
   ASSERT_EQ(run_vtisim(kRunTangent + " --set end_time_s=0.001 --quiet --out " + out.string()).exit_code, 0);
   const auto broken = dir.file("broken.yaml", "end_time_s: [0.1\n");
   auto bad_file = run_vtisim("run " + broken.string() + " --quiet --out " + out.string());
@@ -129,6 +134,9 @@ TEST(OutputHygiene, RunIntoAStandardRunsFolderRemovesItsTrackReport) {
   const auto out = dir.path / "out";
   std::filesystem::create_directories(out);
   std::ofstream(out / "track_report.json") << "{\"kind\": \"track_process\"}\n";
+  std::ofstream(out / "mbs.log") << "the standard run's vehicle process\n";
+  std::ofstream(out / "track.log") << "the standard run's track process\n";
+  std::ofstream(out / "notes.txt") << "the user's own file\n";
   auto r = run_vtisim("run " + std::string(VTI_SOURCE_DIR) +
                       "/scenarios/vehicle_tangent_fe.yaml --mode new --set end_time_s=0.0005 "
                       "--set track.length_m=42 --set track.mesh.element_length_m=0.3 --quiet "
@@ -136,4 +144,7 @@ TEST(OutputHygiene, RunIntoAStandardRunsFolderRemovesItsTrackReport) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(out / "report.json"));
   EXPECT_FALSE(std::filesystem::exists(out / "track_report.json"));
+  EXPECT_FALSE(std::filesystem::exists(out / "mbs.log"));  // a new-mode run has no peers
+  EXPECT_FALSE(std::filesystem::exists(out / "track.log"));
+  EXPECT_TRUE(std::filesystem::exists(out / "notes.txt"));  // not a run's output: kept
 }

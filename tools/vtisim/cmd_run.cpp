@@ -99,7 +99,10 @@ const CommandRegistration reg{CommandSpec{
                                   "--out " + opts->out_dir.string() + " differs (remove it)");
           opts->out_dir = *resume;
         }
-        const vti::runs::ClaimedOutputDir claimed(opts->out_dir);  // before anything can fail
+        // Before anything can fail.
+        const vti::runs::ClaimedOutputDir claimed(
+            opts->out_dir, resume->empty() ? vti::runs::ClaimedOutputDir::Start::fresh
+                                           : vti::runs::ClaimedOutputDir::Start::resume);
         if (!resume->empty()) {
           const nlohmann::json record = vti::runs::CheckpointDir(opts->out_dir).read_run_record();
           if (args->file.empty() && args->sets.empty()) {
