@@ -30,3 +30,9 @@ vti_add_tests(scenario vti_scenario)
 vti_add_tests(runs vti_runs)
 vti_add_tests(cli vti_runs)
 vti_add_tests(fuzz vti_runs)
+
+# A fixed-delay IP link between two network namespaces (TUN devices), used by the two-host
+# test where the kernel has no netem qdisc (tests/support/delay_link.cpp).
+add_executable(vti_delay_link support/delay_link.cpp)
+target_compile_definitions(test_two_hosts PRIVATE VTI_DELAY_LINK_EXE="$<TARGET_FILE:vti_delay_link>")
+add_dependencies(test_two_hosts vti_delay_link)

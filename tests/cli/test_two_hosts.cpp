@@ -3,17 +3,22 @@
 // --peer (unicast discovery, multicast off: coupling/dds_settings.hpp). The run's wheels.csv
 // must equal the single-host run's bit for bit: the exchange carries the doubles unchanged and
 // both processes compute the same sequence, so any difference is a defect (tolerance 0).
-// A variant adds netem delay on the link and times the exchange against the link's round
-// trip (`vtisim bench exchange --peer`). Needs root and `ip netns`; skipped with a message
-// otherwise, and the delay variant also when the kernel has no netem qdisc.
+// A variant adds delay on the link and times the exchange against the link's round trip
+// (`vtisim bench exchange --peer`): netem where the kernel has it, else a user-space TUN
+// link with the same fixed delay (tests/support/delay_link.cpp). Needs root and `ip netns`;
+// skipped with a message otherwise.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
+#include <csignal>
+
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -46,8 +51,10 @@ std::string slurp(const std::filesystem::path& p) {
 
 // Two namespaces A (10.231.N.1) and B (10.231.N.2) joined by a veth pair.
 class TwoHosts : public ::testing::Test {
+ public:
+  std::string a, b, va, vb, ip_a, ip_b;  // namespaces, veth ends, their addresses
+
  protected:
-  std::string a, b, va, vb, ip_a, ip_b;
   bool made = false;
 
   void SetUp() override {
@@ -120,19 +127,69 @@ TEST_F(TwoHosts, StandardRunOverAVethLinkEqualsTheSingleHostRun) {
   EXPECT_EQ(two, one);  // bit for bit (tolerance 0, see the file comment)
 }
 
+// The delay without netem: the veth pair goes down (so that DDS finds only the delayed
+// link) and vti_delay_link joins the namespaces by a point-to-point TUN link with the same
+// fixed one-way delay (tests/support/delay_link.cpp), on addresses 10.232.N.1/2.
+class UserSpaceDelayLink {
+ public:
+  UserSpaceDelayLink(TwoHosts& h, const std::string& n, double delay_us) : h_(h) {
+    sh("ip -n " + h.a + " link set " + h.va + " down");
+    sh("ip -n " + h.b + " link set " + h.vb + " down");
+    old_a_ = h.ip_a, old_b_ = h.ip_b;
+    h.ip_a = "10.232." + n + ".1", h.ip_b = "10.232." + n + ".2";
+    const std::string da = "vtda" + n, db = "vtdb" + n;
+    const std::string cmd = std::string(VTI_DELAY_LINK_EXE) + " " + h.a + " " + da + " " + h.b +
+                            " " + db + " " + std::to_string(delay_us);
+    pipe_ = popen(cmd.c_str(), "r");
+    char line[64] = {0};
+    ready_ = pipe_ && std::fgets(line, sizeof line, pipe_) &&
+             std::sscanf(line, "ready %d", &pid_) == 1 && pid_ > 0;
+    ready_ = ready_ &&
+             sh("ip -n " + h.a + " addr add " + h.ip_a + " peer " + h.ip_b + " dev " + da) == 0 &&
+             sh("ip -n " + h.b + " addr add " + h.ip_b + " peer " + h.ip_a + " dev " + db) == 0 &&
+             sh("ip -n " + h.a + " link set " + da + " up") == 0 &&
+             sh("ip -n " + h.b + " link set " + db + " up") == 0;
+  }
+  ~UserSpaceDelayLink() {
+    if (pid_ > 0) kill(pid_, SIGTERM);
+    if (pipe_) pclose(pipe_);  // the devices go with the process
+    h_.ip_a = old_a_, h_.ip_b = old_b_;
+    sh("ip -n " + h_.a + " link set " + h_.va + " up");
+    sh("ip -n " + h_.b + " link set " + h_.vb + " up");
+  }
+  bool ready() const { return ready_; }
+
+ private:
+  TwoHosts& h_;
+  std::string old_a_, old_b_;
+  FILE* pipe_ = nullptr;
+  int pid_ = 0;
+  bool ready_ = false;
+};
+
 TEST_F(TwoHosts, DelayedLinkGivesTheSameRunAndTheExchangeCostFollowsTheRoundTrip) {
   TempDir dir("two_hosts_delay");
   const std::string one = single_host_wheels(dir);
+  const std::string n = std::to_string(getpid() % 200 + 20);
   for (const std::string delay : {"none", "0.2ms", "1ms"}) {
-    // Delay on both ends' egress: the round trip grows by twice the delay.
+    // Delay on both ends' egress: the round trip grows by twice the delay. With netem where
+    // the kernel has it, else with the user-space delay link.
+    std::optional<UserSpaceDelayLink> user_link;
+    std::string how = "netem";
     if (delay != "none" &&
         (sh("ip netns exec " + a + " tc qdisc replace dev " + va + " root netem delay " + delay) != 0 ||
          sh("ip netns exec " + b + " tc qdisc replace dev " + vb + " root netem delay " + delay) != 0)) {
-      GTEST_SKIP() << "two-host test: the kernel has no netem qdisc (tc qdisc ... netem "
-                      "delay failed; the undelayed link was measured, the delays skipped)";
+      how = "vti_delay_link";
+      user_link.emplace(*this, n, delay == "1ms" ? 1000.0 : 200.0);
+      if (!user_link->ready())
+        GTEST_SKIP() << "two-host test: no netem qdisc and the TUN delay link could not be "
+                        "set up (the undelayed link was measured, the delays skipped)";
     }
     if (delay != "none") {
-      EXPECT_EQ(two_host_run(dir, "delay_" + delay), one) << delay;
+      // The run id takes letters, digits and '_' only: "0.2ms" -> "0p2ms".
+      std::string tag = "delay_" + delay;
+      std::replace(tag.begin(), tag.end(), '.', 'p');
+      EXPECT_EQ(two_host_run(dir, tag), one) << delay;
     }
     const auto json = dir.path / ("bench_" + delay + ".json");
     const int rc = sh("ip netns exec " + b + " " + VTISIM_EXE + " bench exchange --steps 200 "
@@ -148,7 +205,8 @@ TEST_F(TwoHosts, DelayedLinkGivesTheSameRunAndTheExchangeCostFollowsTheRoundTrip
     EXPECT_GT(exchange_us, added_us) << delay;
     EXPECT_GT(link_us, added_us) << delay;
     EXPECT_LT(exchange_us, 1.5 * link_us + 200.0) << delay;
-    std::printf("two hosts, delay %s: exchange median %.1f us, ddsperf waitset round trip %.1f us\n",
-                delay.c_str(), exchange_us, link_us);
+    std::printf("two hosts, delay %s (%s): exchange median %.1f us, ddsperf waitset round trip "
+                "%.1f us\n",
+                delay.c_str(), delay == "none" ? "veth" : how.c_str(), exchange_us, link_us);
   }
 }

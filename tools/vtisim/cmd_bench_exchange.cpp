@@ -1,8 +1,7 @@
 // vtisim bench exchange: wall time of one coupling-step exchange of the standard approach
 // (loads of 8 wheels to the track process, rail states back, over Cyclone DDS), and in the same
 // run the round trip of Cyclone DDS's own `ddsperf ping` / `ddsperf pong` with the same
-// configuration, so the transport's overhead over bare DDS is one ratio (docs/DESIGN.md, "Scale":
-// 15-18 us ddsperf round trip on loopback on these machines).
+// configuration, so the transport's overhead over bare DDS is one ratio (docs/DESIGN.md, "Scale").
 #include <algorithm>
 #include <cstdlib>
 #include <chrono>
@@ -146,7 +145,11 @@ struct DdsperfResult {
 // ddsperf ping/pong for `seconds`, same configuration as the exchange, its own domain id so
 // no other run's traffic mixes in. Its ping side prints one line per second:
 //   "... size 12 mean 14.912us min 10.425us 50% 11.876us 90% ... cnt 33261".
-// The first second (discovery, warm-up) is left out when there are more.
+// Those figures are half round trips: ddsperf records (t_pong_received - t_ping_sent) / 2
+// (update_roundtrip in its process_pong), a one-way latency estimate. They are doubled here
+// to give the round trip the exchange is compared with (shown on a link with a known delay:
+// tests/cli/test_two_hosts.cpp). The first second (discovery, warm-up) is left out when there
+// are more.
 DdsperfResult time_ddsperf(const BenchArgs& a, const ScratchDir& dir, const std::string& mode) {
   if (!fs::exists(a.ddsperf))
     throw std::runtime_error(fmt::format(
@@ -189,7 +192,7 @@ DdsperfResult time_ddsperf(const BenchArgs& a, const ScratchDir& dir, const std:
   std::vector<Interval> intervals;
   for (auto it = std::sregex_iterator(out.begin(), out.end(), line); it != std::sregex_iterator();
        ++it)
-    intervals.push_back({std::stod((*it)[1]), std::stod((*it)[2]), std::stol((*it)[3])});
+    intervals.push_back({2 * std::stod((*it)[1]), 2 * std::stod((*it)[2]), std::stol((*it)[3])});
   if (intervals.empty())
     throw std::runtime_error("ddsperf ping printed no round-trip line; its output:\n" + out);
   if (intervals.size() > 1) intervals.erase(intervals.begin());
