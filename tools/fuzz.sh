@@ -30,7 +30,9 @@ mkdir -p "$seeds"/{scenario,rail_profile,wheel_profile,plain_profile,slcs,matrix
 cp scenarios/*.yaml scenarios/vehicles/*.yaml "$seeds/scenario/"
 find tests/data/profiles -name '*.prr' -exec cp {} "$seeds/rail_profile/" \;
 cp tests/data/profiles/*.prw "$seeds/wheel_profile/"
-find tests/data/profiles -name '*.txt' | head -20 | xargs -I{} cp {} "$seeds/plain_profile/"
+# (Not `find | head`: with pipefail, find's SIGPIPE once head has its 20 would end the script.)
+mapfile -t plain < <(find tests/data/profiles -name '*.txt' | sort)
+cp "${plain[@]:0:20}" "$seeds/plain_profile/"
 cp tests/data/profiles/*.slcs "$seeds/slcs/"
 model_bin=build/bin/vtisim
 if [ -x "$model_bin" ]; then
