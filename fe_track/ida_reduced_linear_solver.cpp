@@ -51,7 +51,7 @@ IdaReducedLinearSolver::IdaReducedLinearSolver(SUNContext ctx, const SpMat& M, c
                                                const SpMat& K, const std::vector<char>& spring_only,
                                                const std::vector<GapSupport>& gaps,
                                                int cached_factors)
-    : n_(static_cast<int>(K.rows())), M_(&M), C_(&C), spring_only_(spring_only), gaps_(gaps),
+    : n_(static_cast<int>(K.rows())), spring_only_(spring_only), gaps_(gaps),
       cached_factors_(cached_factors) {
   if (cached_factors_ < 1)
     throw std::invalid_argument("IDA (linear_solver cholmod_reduced): at least one cached factor");

@@ -83,8 +83,6 @@ class IdaReducedLinearSolver {
                        N_Vector, N_Vector, N_Vector);
 
   int n_ = 0;
-  const Eigen::SparseMatrix<double>* M_ = nullptr;
-  const Eigen::SparseMatrix<double>* C_ = nullptr;
   std::vector<char> spring_only_;
   std::vector<GapSupport> gaps_;
   // K, C, M on one pattern (the union of theirs): A = K + c_j C + c_j² M, P = C + c_j M.
