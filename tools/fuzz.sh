@@ -57,8 +57,12 @@ for t in "${targets[@]}"; do
   echo "fuzz: $t for $seconds s"
   # -rss_limit_mb: a reader that allocates what a size line asks for is a defect, not a run
   # to wait for; -max_len: the seeds are up to ~100 kB.
+  # -timeout is wall time per input: a turnout scenario builds its layout and model in about
+  # 3 s of CPU under ASan, 10 s of wall time on a loaded machine; the other readers take ms.
+  timeout=10
+  [ "$t" = scenario ] && timeout=60
   if ! ASAN_OPTIONS=detect_leaks=0 "$build/bin/fuzz_$t" -max_total_time="$seconds" \
-      -rss_limit_mb=2048 -timeout=10 -max_len=131072 -artifact_prefix="$crashes/" \
+      -rss_limit_mb=2048 -timeout="$timeout" -max_len=131072 -artifact_prefix="$crashes/" \
       -print_final_stats=1 "$corpus" "$seeds/$t" 2>"$build/fuzz_$t.log"; then
     status=1
     echo "fuzz: $t found a defect: $(ls "$crashes" | head -5) (log $build/fuzz_$t.log)"
