@@ -13,10 +13,20 @@ file(READ ${VTI_PLOT_SCRIPT_FILE} VTI_PLOT_SCRIPT)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/plot_script.cpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cpp @ONLY)
 
-add_library(vti_runs STATIC ${VTI_RUNS_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cpp)
+# The source tree's commit as of this build (cmake/build_commit.cmake), refreshed every build.
+set(VTI_BUILD_COMMIT_FILE ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp)
+add_custom_target(vti_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${VTI_BUILD_COMMIT_FILE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake
+  BYPRODUCTS ${VTI_BUILD_COMMIT_FILE}
+  COMMENT "Source commit of this build" VERBATIM)
+
+add_library(vti_runs STATIC ${VTI_RUNS_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/plot_script.cpp
+  ${VTI_BUILD_COMMIT_FILE})
+add_dependencies(vti_runs vti_build_commit)
 target_include_directories(vti_runs PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vti_runs PUBLIC vti_scenario vti_coupling nlohmann_json::nlohmann_json
   fmt::fmt)
-# machine_info.cpp: the build type and the source tree (for the commit) of this binary.
+# machine_info.cpp: the build type of this binary.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/machine_info.cpp PROPERTIES
-  COMPILE_DEFINITIONS "VTI_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";VTI_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+  COMPILE_DEFINITIONS "VTI_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
