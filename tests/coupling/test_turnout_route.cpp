@@ -12,6 +12,7 @@
 #include "fe_track/turnout_layout.hpp"
 #include "mbs/contact/wheelset_contact.hpp"
 #include "mbs/profiles/rail_60e1.hpp"
+#include "mbs/profiles/rail_inclination.hpp"
 #include "mbs/profiles/s1002_wheel.hpp"
 
 namespace {
@@ -252,6 +253,91 @@ TEST(TurnoutRoute, CheckRailTakesTheBackOfTheFlangeOfAWheelsetShiftedTowardsTheF
   // Centred, the check rail carries nothing.
   kin.y_m = 0;
   EXPECT_EQ(model.evaluate(kin, {}, rails).wheel[0].force_on_each_rail_N[k].norm(), 0.0);
+}
+
+// The curved blade where the left flange first bears on it on the diverging route (#8: 0.4 m
+// past its tip in the switch window's run): the blade is 16 mm wide there. The S1002 flange's
+// straight flank (70°, docs/PHYSICS.md 4 section E) spans 12.0 .. 15.7 mm below its taping line;
+// the blade must reach those heights for the flange to bear on it at that angle. With the blade
+// lowered 14 mm at its tip (10.6 mm here, its top 14.3 mm below the stock rail's) the flange's
+// rounded tip met the blade's rounded top corner at 58.1° (Nadal's limit 0.88 at μ = 0.3,
+// below the Y/Q ≈ 1.0 of the run: the wheel climbed). Lowered 6 mm at its tip the flange meets
+// it at 68.6° (limit 1.28). TURNOUT.md 10: the default stays 14 mm for now (a coupled run with
+// 6 mm still leaves the rail, from the lateral impact at the entry angle).
+TEST(TurnoutRoute, CurvedBladeLoweredLessMeetsTheFlangeOnItsStraightFlank) {
+  Fixture f(true);
+  const TurnoutRoute lowered14(f.layout, f.params.geometry, TurnoutRouteName::diverging);
+  coupling::TurnoutSectionSettings six;
+  six.blade_tip_lowering_m = 0.006;
+  const TurnoutRoute lowered6(f.layout, f.params.geometry, TurnoutRouteName::diverging, six);
+  const auto& F = f.layout.figures;
+  mbs::WheelsetContactSetup setup;
+  setup.wheel_profile = mbs::s1002_wheel_profile();
+  for (int side = 0; side < 2; ++side)
+    setup.rails[side].push_back(mbs::RailPlacement::at_gauge(mbs::rail_60e1_profile(), 0.025, 1.435));
+  const mbs::WheelsetContactModel model(setup);
+  const double mu = 0.3;
+  struct Touch {
+    double width = 0, lowering = 0, top_below_stock = 0, shift = -1, angle = 0;
+  };
+  // The wheelset moved towards the blade (+y) in 0.05 mm steps until the left flange touches it,
+  // then 0.1 mm further (so the patch is not a sliver): the contact angle on the blade.
+  auto touch_at = [&](const TurnoutRoute& route, double past_tip_m) {
+    Touch t;
+    const double s = route.route_s_at_x(F.x_blade_tip_left_m + past_tip_m);
+    RailsNearWheel near[2];
+    for (int side = 0; side < 2; ++side) route.rails_near(side, s, near[side]);
+    const auto* blade = find(near[0], route, 0, "switch_left");
+    EXPECT_NE(blade, nullptr);
+    if (!blade) return t;
+    const std::size_t k = static_cast<std::size_t>(blade - near[0].rails.data());
+    t.width = blade->head_width_m;
+    t.lowering = blade->lowering_m;
+    const mbs::RailPlacement& pl = near[0].placements[k];
+    t.top_below_stock = -(pl.z_origin_m + mbs::highest_point(mbs::inclined_profile(pl.profile, pl.cant_rad)).z_m);
+    const std::array<std::span<const mbs::RailPlacement>, 2> rails{
+        std::span<const mbs::RailPlacement>(near[0].placements.data(), near[0].touching),
+        std::span<const mbs::RailPlacement>(near[1].placements.data(), near[1].touching)};
+    mbs::WheelsetKinematics kin;
+    kin.speed_mps = 1.0;
+    kin.spin_rad_s = 1.0 / 0.46;
+    kin.z_m = -1e-4;
+    for (double shift = 0; shift <= 0.020 + 1e-12 && t.shift < 0; shift += 5e-5) {
+      kin.y_m = shift;
+      if (model.evaluate(kin, {}, rails).wheel[0].force_on_each_rail_N[k].norm() == 0) continue;
+      kin.y_m = shift + 1e-4;
+      const auto pressed = model.evaluate(kin, {}, rails);
+      for (const auto& p : pressed.wheel[0].patches)
+        if (p.rail == static_cast<int>(k)) t.angle = std::max(t.angle, p.contact_angle_rad);
+      t.shift = shift;
+    }
+    std::printf("switch_left %.1f m past its tip: %.2f mm wide, lowered %.2f mm (top %.2f mm below "
+                "the stock rail's); the flange meets it at a shift of %.2f mm, contact angle %.1f "
+                "deg, Nadal's limit %.2f\n", past_tip_m, t.width * 1e3, t.lowering * 1e3,
+                t.top_below_stock * 1e3, t.shift * 1e3, t.angle * 180 / M_PI,
+                (std::tan(t.angle) - mu) / (1 + mu * std::tan(t.angle)));
+    return t;
+  };
+  auto nadal = [&](double angle) { return (std::tan(angle) - mu) / (1 + mu * std::tan(angle)); };
+  const Touch old = touch_at(lowered14, 0.4), t = touch_at(lowered6, 0.4);
+  ASSERT_GT(old.shift, 0.0);
+  ASSERT_GT(t.shift, 0.0);
+  // The gap between the route's gauge line and stock_left's there: measured 15.97 mm.
+  EXPECT_NEAR(t.width, 0.01597, 2e-4);
+  EXPECT_NEAR(old.lowering, 0.014 * (0.050 - t.width) / 0.045, 1e-9);
+  EXPECT_NEAR(t.lowering, 0.006 * (0.050 - t.width) / 0.045, 1e-9);
+  // 14 mm: measured 58.1°, the flange's rounded tip on the blade's top corner (the coupled run
+  // gave 1.02 rad = 58.4°), Nadal 0.88. 6 mm: measured 68.6°, the flange's 70° flank on the
+  // blade's gauge corner (1.4° less: the corner's curvature under the 0.1 mm pressing), Nadal
+  // 1.28. Tolerances 1°.
+  EXPECT_NEAR(old.angle, 58.1 * M_PI / 180, 1.0 * M_PI / 180);
+  EXPECT_LT(nadal(old.angle), 1.0);
+  EXPECT_NEAR(t.angle, 68.6 * M_PI / 180, 1.0 * M_PI / 180);
+  EXPECT_GT(nadal(t.angle), 1.2);
+  // Nearer the tip (narrower, lower) and further on, lowered 6 mm the flange still meets it
+  // above 65° (measured 67.9° at 0.2 m, 69.0° at 0.8 m).
+  for (const double past : {0.2, 0.8})
+    EXPECT_GT(touch_at(lowered6, past).angle, 65.0 * M_PI / 180) << past;
 }
 
 TEST(TurnoutRoute, RouteTheTurnoutIsNotSetForIsRefused) {

@@ -4,6 +4,8 @@
 
 #include <functional>
 
+#include "coupling/turnout_route.hpp"
+#include "scenario/coupling_config.hpp"
 #include "scenario/track_config.hpp"
 #include "scenario/turnout_config.hpp"
 #include "scenario/window_config.hpp"
@@ -89,4 +91,42 @@ TEST(TurnoutConfig, CrossingWindowStartsOnTheRunInAndEndsWithTheLastWheelset) {
   ASSERT_GE(sets.size(), 2u);
   EXPECT_EQ(sets[0], "vehicle.start_position_m=" + std::to_string(start).substr(0, 5));
   EXPECT_NEAR(std::stod(sets[1].substr(sets[1].find('=') + 1)), (end - start) / (133 / 3.6), 1e-8);
+}
+
+TEST(TurnoutConfig, DivergingScenarioCouplesEvery5usWhereAWheelsetMeetsTheCheckRail) {
+  // #8, TURNOUT.md 10: on the default mesh the explicit track diverged at t = 0.1327 s with the
+  // 10 µs coupling step 8 ms after the right flange back met check_right; with 5 µs the same
+  // window ran and agreed with Newmark (peak check load 54.18 against 54.08 kN). So wherever a
+  // wheelset's right wheel can touch check_right, the scenario must couple at most every 5 µs.
+  // The zones go by the leading wheelset's route position (time_step_zones.hpp); the
+  // Manchester vehicle's wheelsets run 0, 2.56, 19.0 and 21.56 m behind it (docs/PHYSICS.md 3:
+  // bogie centres ±9.5 m, wheelbase 2.56 m).
+  auto s = Scenario::from_file(VTI_SOURCE_DIR "/scenarios/turnout_diverging.yaml");
+  const auto route = vti::scenario::read_turnout_route(s, 0.025);
+  const auto zones = vti::scenario::read_time_step_zones(s);
+  int check = -1;
+  for (std::size_t k = 0; k < route->rail_names(1).size(); ++k)
+    if (route->rail_names(1)[k] == "check_right") check = static_cast<int>(k);
+  ASSERT_GE(check, 0);
+  double first = -1, last = -1;
+  vti::coupling::RailsNearWheel near;
+  for (double x = 35.0; x < 50.0; x += 0.005) {
+    route->rails_near(1, x, near);
+    for (std::size_t i = 0; i < near.touching; ++i)
+      if (near.rails[i].rail == check) {
+        if (first < 0) first = x;
+        last = x;
+      }
+  }
+  std::printf("check_right is searched for the right wheel from s = %.3f to %.3f m\n", first, last);
+  ASSERT_GT(first, 0);
+  // TURNOUT.md 4: the check rail's entry flare starts 0.6 m before the first knuckle (x = 40.46
+  // m) and its exit flare ends 0.6 m past the nose heel (43.29 m); searched where its face lies
+  // within 70 mm of the gauge line (TURNOUT.md 8).
+  EXPECT_GT(first, 39.8);
+  EXPECT_LT(last, 44.5);
+  for (const double behind : {0.0, 2.56, 19.0, 21.56})
+    for (double s_ws = first; s_ws <= last + 1e-9; s_ws += 0.005)
+      ASSERT_LE(zones.dt_at(s_ws + behind), 5e-6 + 1e-15)
+          << "wheelset " << behind << " m behind the lead at the check rail (s = " << s_ws << ")";
 }
