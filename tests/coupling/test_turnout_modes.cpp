@@ -94,9 +94,10 @@ TEST(TurnoutModes, ThroughCrossingNewAndStandardAgreeOnTheNoseImpact) {
 TEST(TurnoutModes, DivergingCrossingNewAndStandardAgreeOnTheNoseImpact) {
   // 63 km/h, 10 ms (x = 41.62 .. 41.795 m): on the diverging route the left wheel 1L passes
   // from wing_left to the nose, lands at x ≈ 41.71 m (123 kN), bounces (30 kN) and lands again
-  // (169 kN at x ≈ 41.77 m). Measured: peak Q 170.6 against 171.3 kN, −0.42 %; nose deflection
-  // 1.504 against 1.506 mm, −0.11 % (the second landing is the more sensitive). Bounds 0.8 %
-  // and 0.25 %.
+  // (169 kN at x ≈ 41.77 m). The scenario couples every 5 µs here (its check-rail zone, #8,
+  // TURNOUT.md 10). Measured: peak Q 169.2 against 169.9 kN, −0.41 %; nose deflection 1.504
+  // against 1.506 mm, −0.10 % (at 10 µs: 170.6 / 171.3 kN, −0.42 %; −0.11 %; the second
+  // landing is the more sensitive). Bounds 0.8 % and 0.25 %.
   expect_modes_agree("turnout_diverging.yaml", 0.010, "1L", 0.008, 0.0025);
 }
 
