@@ -24,8 +24,8 @@ coupling:
   dt_zones:                # leading wheelset's route position; 0.005 ms where a wheelset meets:
     - {from_m: 9.4, to_m: 17.8, dt_s: 5.0e-6}    # the switch panel (as the paper)
     # check_right (TURNOUT.md 10): its flange-back contact is a stiff lateral load on light rail
-    # nodes; at 0.01 ms the explicit track diverges there on the default mesh, at 0.005 ms it
-    # runs and agrees with Newmark. check_right is searched from route s = 39.94 to 43.97 m
+    # nodes; at 0.01 ms the explicit track's check load is 80 % too high on the default mesh (it
+    # once diverged), at 0.005 ms it agrees with Newmark. check_right is searched from route s = 39.94 to 43.97 m
     # (flares included): wheelsets 1-2 (0, 2.56 m behind the lead), then 3-4 (19.0, 21.56 m).
     - {from_m: 39.8, to_m: 46.6, dt_s: 5.0e-6}
     - {from_m: 58.8, to_m: 65.6, dt_s: 5.0e-6}

@@ -94,9 +94,9 @@ TEST(TurnoutConfig, CrossingWindowStartsOnTheRunInAndEndsWithTheLastWheelset) {
 }
 
 TEST(TurnoutConfig, DivergingScenarioCouplesEvery5usWhereAWheelsetMeetsTheCheckRail) {
-  // #8, TURNOUT.md 10: on the default mesh the explicit track diverged at t = 0.1327 s with the
-  // 10 µs coupling step 8 ms after the right flange back met check_right; with 5 µs the same
-  // window ran and agreed with Newmark (peak check load 54.18 against 54.08 kN). So wherever a
+  // #8, TURNOUT.md 10: on the default mesh the explicit track with the 10 µs coupling step
+  // gave the right flange back's load on check_right 96.9 kN at its peak (and once diverged);
+  // with 5 µs the same window gave 54.18 kN, agreeing with Newmark (54.08 kN). So wherever a
   // wheelset's right wheel can touch check_right, the scenario must couple at most every 5 µs.
   // The zones go by the leading wheelset's route position (time_step_zones.hpp); the
   // Manchester vehicle's wheelsets run 0, 2.56, 19.0 and 21.56 m behind it (docs/PHYSICS.md 3:
