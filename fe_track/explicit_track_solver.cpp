@@ -52,9 +52,18 @@ ExplicitTrackSolver::ExplicitTrackSolver(const TrackSystem& system, const Explic
   const std::vector<double> lengths = rotary_cap_lengths(model);
   m_ = cond_.m;
   unscaled_ = stable_time_step(m_, K_closed, C_closed, settings.stable);
+  if (settings.rotary.enabled) {  // the bending rotations first, then the mass scaling on top
+    const double ceiling =
+        !settings.subcycling ? 0.0
+        : settings.dt_s > 0  ? settings.dt_s
+                             : ExplicitSettings::kSubcyclingMaxStep;
+    rotary_ = scale_rotary_inertia(m_, K_closed, C_closed, kind_r, node_r, settings.rotary,
+                                   settings.subcycling_margin, ceiling);
+    m_ += rotary_.added;
+  }
   MassScalingInput in{&m_, &K_closed, &node_r, &kind_r, &lengths, settings.max_added_mass_kg};
   scaling_ = scale_mass(in);
-  if (settings.max_added_mass_kg > 0) {
+  if (settings.max_added_mass_kg > 0 || settings.rotary.enabled) {
     m_ += scaling_.added;
     stable_ = stable_time_step(m_, K_closed, C_closed, settings.stable);
   } else {
@@ -71,6 +80,9 @@ ExplicitTrackSolver::ExplicitTrackSolver(const TrackSystem& system, const Explic
         settings.dt_s > 0 ? settings.dt_s : ExplicitSettings::kSubcyclingMaxStep,
         settings.subcycling_margin);
     dt_ = partition_.major_step_s();
+    class_rotations_.assign(partition_.classes.size(), 0);
+    for (int a = 0; a < na; ++a)
+      if (kind_r[a] >= 0 && is_rotation(kind_r[a])) ++class_rotations_[partition_.class_of[a]];
   } else if (settings.dt_s > 0) {
     if (settings.dt_s > dt_stable && settings.enforce_stable_step)
       throw UnstableStepError(fmt::format(
@@ -251,6 +263,19 @@ void ExplicitTrackSolver::build_cycle_order() {
   for (int i : order_)  // by class: the rows to move at a sub-step are a prefix
     if (partition_.interface[i]) drift_rows_.push_back(i);
   acc_.assign(order_.size(), 0.0);
+  // The operator's rows in the same order, so a sub-step streams through a prefix of it
+  // (same entries, same order within a row: the sums are unchanged to the bit).
+  cyc_ptr_.assign(order_.size() + 1, 0);
+  cyc_col_.clear();
+  cyc_val_.clear();
+  cyc_col_.reserve(op_col_.size());
+  cyc_val_.reserve(op_val_.size());
+  for (int p = 0; p < n; ++p) {
+    const int i = order_[p];
+    cyc_col_.insert(cyc_col_.end(), op_col_.begin() + op_ptr_[i], op_col_.begin() + op_ptr_[i + 1]);
+    cyc_val_.insert(cyc_val_.end(), op_val_.begin() + op_ptr_[i], op_val_.begin() + op_ptr_[i + 1]);
+    cyc_ptr_[p + 1] = static_cast<int>(cyc_col_.size());
+  }
 }
 
 // Nodal-partition subcycling (docs/PHYSICS.md 1.1 "Subcycling"). Sub-step s of length hb at
@@ -263,9 +288,9 @@ void ExplicitTrackSolver::build_cycle_order() {
 void ExplicitTrackSolver::cycle(double h, int levels, bool ramp, double w0, double dw) {
   const int S = 1 << levels;
   const double hb = h / S;
-  const int* rp = op_ptr_.data();
-  const int* col = op_col_.data();
-  const double* val = op_val_.data();
+  const int* rp = cyc_ptr_.data();  // by position p, not by row
+  const int* col = cyc_col_.data();
+  const double* val = cyc_val_.data();
   const double* F = F_.data();
   const double* im = inv_m_.data();
   double* z = z_.data();
@@ -277,7 +302,7 @@ void ExplicitTrackSolver::cycle(double h, int levels, bool ramp, double w0, doub
     for (int p = 0; p < due_end; ++p) {
       const int i = order_[p];
       double r = F[i];
-      for (int q = rp[i]; q < rp[i + 1]; ++q) r -= val[q] * z[col[q]];
+      for (int q = rp[p]; q < rp[p + 1]; ++q) r -= val[q] * z[col[q]];
       double a = r * im[i];
       if (order_gap_[p] >= 0)
         for (std::size_t g = static_cast<std::size_t>(order_gap_[p]); g < gaps_.size() && gaps_[g].dof == i; ++g)
@@ -441,13 +466,35 @@ nlohmann::json ExplicitTrackSolver::subcycling_report() const {
   for (std::size_t k = 0; k < partition_.classes.size(); ++k) {
     const SubcyclingClass& c = partition_.classes[k];
     classes.push_back({{"class", k}, {"step_s", c.step_s}, {"dofs", c.dofs}, {"nodes", c.nodes},
-                       {"interface_dofs", c.interface_dofs}});
+                       {"interface_dofs", c.interface_dofs},
+                       {"rotation_dofs", class_rotations_.at(k)}});
   }
   return {{"scheme", "nodal-partition subcycling, classes h0*2^k (docs/PHYSICS.md 1.1)"},
           {"base_step_s", partition_.base_step_s},
           {"major_step_s", partition_.major_step_s()},
           {"classes", classes},
           {"work_ratio_to_single_rate_at_base_step", partition_.work_ratio()}};
+}
+
+nlohmann::json ExplicitTrackSolver::rotary_report() const {
+  if (!settings_.rotary.enabled) return nullptr;
+  const RotaryInertiaScaling& r = rotary_;
+  return {{"scheme", "bending rotations (ry, rz) only, own Gershgorin step raised to the target "
+                     "(docs/PHYSICS.md 1.1)"},
+          {"target", settings_.rotary.target_step_s > 0 ? "target_step_s"
+                                                        : "own step of the translation bending with it"},
+          {"target_step_s", settings_.rotary.target_step_s},
+          {"max_added_radius_of_gyration_m_cap", settings_.rotary.max_added_radius_of_gyration_m},
+          {"bending_rotations", r.bending_rotations},
+          {"scaled_dofs", r.scaled_dofs},
+          {"capped_dofs", r.capped_dofs},
+          {"passes", r.passes},
+          {"added_rotary_inertia_kgm2", r.added_kgm2},
+          {"max_inertia_factor", r.max_factor},
+          {"max_added_radius_of_gyration_m", r.max_added_radius_m},
+          {"min_rotation_own_step_before_s", r.min_rotation_step_before_s},
+          {"min_rotation_own_step_after_s", r.min_rotation_step_after_s},
+          {"min_translation_own_step_after_s", r.min_translation_step_after_s}};
 }
 
 nlohmann::json ExplicitTrackSolver::report() const {
@@ -485,6 +532,7 @@ nlohmann::json ExplicitTrackSolver::report() const {
       {"kernel", "fused row pass over the interleaved state (docs/PHYSICS.md 1.1)"},
       {"threads", threads_},
       {"subcycling", subcycling_report()},
+      {"rotary_inertia_scaling", rotary_report()},
       {"active_set",
        active_set_.enabled()
            ? nlohmann::json{{"threshold", settings_.active_set.threshold},

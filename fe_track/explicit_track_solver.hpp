@@ -35,6 +35,7 @@
 #include "fe_track/explicit_active_set.hpp"
 #include "fe_track/mass_scaling.hpp"
 #include "fe_track/massless_dofs.hpp"
+#include "fe_track/rotary_inertia_scaling.hpp"
 #include "fe_track/stable_time_step.hpp"
 #include "fe_track/subcycling.hpp"
 #include "fe_track/track_solver.hpp"
@@ -55,6 +56,9 @@ struct ExplicitSettings {
   // Class steps at this fraction of each dof's own limit: the interfaces lower the limit
   // (tests/fe_track/test_subcycling.cpp: 0.7 holds, 0.8 diverges on the refined track).
   double subcycling_margin = 0.6;
+  // Bending-rotation inertia raised to a target step (rotary_inertia_scaling.hpp), before the
+  // mass scaling; with or without subcycling.
+  RotaryInertiaSettings rotary;
   // Rows at rest left out of the loop (explicit_active_set.hpp); one thread, no subcycling.
   ActiveSetSettings active_set;
   StableStepSettings stable;
@@ -84,6 +88,7 @@ class ExplicitTrackSolver final : public TrackSolver {
   const StableStep& stable_step() const { return stable_; }
   const StableStep& unscaled_stable_step() const { return unscaled_; }
   const MassScaling& mass_scaling() const { return scaling_; }
+  const RotaryInertiaScaling& rotary_scaling() const { return rotary_; }
   const Condensation& condensation() const { return cond_; }
   // Kinetic + strain energy of the reduced system (supports excluded), for tests.
   double energy() const;
@@ -105,12 +110,15 @@ class ExplicitTrackSolver final : public TrackSolver {
   void cycle(double h, int levels, bool ramp, double w0, double dw);
   void build_cycle_order();
   nlohmann::json subcycling_report() const;
+  nlohmann::json rotary_report() const;
   double x(int r) const { return z_[2 * r]; }
   double v(int r) const { return z_[2 * r + 1]; }
 
   ExplicitSettings settings_;
   Condensation cond_;
   MassScaling scaling_;
+  RotaryInertiaScaling rotary_;
+  std::vector<int> class_rotations_;  // subcycling: rotation dofs per class (report)
   StableStep stable_, unscaled_;
   Eigen::VectorXd m_, inv_m_;
   Eigen::SparseMatrix<double, Eigen::RowMajor> K_, C_;
@@ -133,6 +141,8 @@ class ExplicitTrackSolver final : public TrackSolver {
   std::vector<char> order_drifts_;
   std::vector<int> order_gap_;    // first index into gaps_ of the row, or -1
   std::vector<double> acc_;       // accelerations of the due rows, by position
+  std::vector<int> cyc_ptr_, cyc_col_;  // the step operator's rows by position (cycle order)
+  std::vector<double> cyc_val_;
   ExplicitActiveSet active_set_;  // rows in the loop (explicit_active_set.hpp), if enabled
   // Loads on the reduced dofs (track_solver.hpp): F_from_ in effect at the start of the
   // advance, F_to_ reached at its end, F_ the ramp's value in the current sub-step. They are

@@ -19,12 +19,15 @@ double SubcyclingPartition::work_ratio() const {
   return total > 0 ? updates / total : 1.0;
 }
 
-SubcyclingPartition subcycling_partition(const Eigen::VectorXd& m, const Eigen::SparseMatrix<double>& K,
-                                         const Eigen::SparseMatrix<double>& C,
-                                         const Eigen::VectorXi& node_of, double global_step_s,
-                                         double max_step_s, double margin) {
+double own_stable_step(double wk, double wc, double margin) {
+  if (!(wk > 0)) return std::numeric_limits<double>::infinity();  // no stiffness of its own
+  const double w = std::sqrt(wk), xi = wc / (2 * w);
+  return margin * 2.0 / w * (std::sqrt(1 + xi * xi) - xi);
+}
+
+std::vector<double> own_stable_steps(const Eigen::VectorXd& m, const Eigen::SparseMatrix<double>& K,
+                                     const Eigen::SparseMatrix<double>& C, double margin) {
   const int n = static_cast<int>(m.size());
-  if (!(max_step_s > 0)) throw std::invalid_argument("subcycling: the coarsest step must be positive");
   const Eigen::VectorXd s = m.cwiseSqrt().cwiseInverse();
   Eigen::VectorXd wk = Eigen::VectorXd::Zero(n), wc = Eigen::VectorXd::Zero(n);
   for (int c = 0; c < K.outerSize(); ++c)
@@ -33,14 +36,20 @@ SubcyclingPartition subcycling_partition(const Eigen::VectorXd& m, const Eigen::
   for (int c = 0; c < C.outerSize(); ++c)
     for (Eigen::SparseMatrix<double>::InnerIterator it(C, c); it; ++it)
       wc[it.row()] += std::abs(it.value()) * s[it.row()] * s[it.col()];
-  std::vector<double> own(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  std::vector<double> own(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) own[i] = own_stable_step(wk[i], wc[i], margin);
+  return own;
+}
+
+SubcyclingPartition subcycling_partition(const Eigen::VectorXd& m, const Eigen::SparseMatrix<double>& K,
+                                         const Eigen::SparseMatrix<double>& C,
+                                         const Eigen::VectorXi& node_of, double global_step_s,
+                                         double max_step_s, double margin) {
+  const int n = static_cast<int>(m.size());
+  if (!(max_step_s > 0)) throw std::invalid_argument("subcycling: the coarsest step must be positive");
+  const std::vector<double> own = own_stable_steps(m, K, C, margin);
   double h0 = global_step_s > 0 ? global_step_s : std::numeric_limits<double>::infinity();
-  for (int i = 0; i < n; ++i) {
-    if (!(wk[i] > 0)) continue;  // no stiffness of its own: any step
-    const double w = std::sqrt(wk[i]), xi = wc[i] / (2 * w);
-    own[i] = margin * 2.0 / w * (std::sqrt(1 + xi * xi) - xi);
-    h0 = std::min(h0, own[i]);
-  }
+  for (double h : own) h0 = std::min(h0, h);
   if (!std::isfinite(h0)) throw std::invalid_argument("subcycling: no dof has stiffness");
   h0 = std::min(h0, max_step_s);
   // Coarsest class: the largest 2^K h_0 ≤ max_step_s (1e-12: a ratio of exactly 2^K stays K).

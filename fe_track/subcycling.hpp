@@ -38,6 +38,13 @@ struct SubcyclingPartition {
   double work_ratio() const;
 };
 
+// Each dof's own stable step h_i above (∞ for a dof without stiffness of its own).
+std::vector<double> own_stable_steps(const Eigen::VectorXd& m, const Eigen::SparseMatrix<double>& K,
+                                     const Eigen::SparseMatrix<double>& C, double margin);
+
+// The own step of one row from its Gershgorin sums (ω² = wk, 2ξω = wc, see above).
+double own_stable_step(double wk, double wc, double margin);
+
 // `K`, `C` with every gapped support closed (the stiffest state), `m` the (scaled) lumped
 // mass, `node_of` the node of each reduced dof (−1: none), `global_step_s` the whole system's
 // stable step (stable_time_step.hpp).

@@ -73,6 +73,10 @@ fe::ExplicitSettings read_explicit_settings(const Scenario& sc) {
             fmt::format("0 (the stable step) or a step of at least {:.0e} s", fe::kSmallestStep_s));
   es.max_added_mass_kg = sc.non_negative("solver.mass_scaling.max_added_mass_kg", 0.0);
   es.subcycling = sc.flag("solver.explicit.subcycling", false);
+  es.rotary.enabled = sc.flag("solver.explicit.rotary_inertia_scaling", false);
+  es.rotary.target_step_s = sc.non_negative("solver.explicit.rotary_inertia_target_step_s", 0.0);
+  es.rotary.max_added_radius_of_gyration_m =
+      sc.non_negative("solver.explicit.rotary_inertia_max_radius_m", 0.0);
   es.threads = static_cast<int>(sc.integer("solver.explicit.threads", es.threads));
   if (es.threads != 1 && es.threads != 2) sc.fail("solver.explicit.threads", "1 or 2");
   es.active_set.enabled = sc.flag("solver.explicit.active_set.enabled", false);
