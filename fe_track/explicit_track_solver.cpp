@@ -479,6 +479,16 @@ nlohmann::json ExplicitTrackSolver::subcycling_report() const {
 nlohmann::json ExplicitTrackSolver::rotary_report() const {
   if (!settings_.rotary.enabled) return nullptr;
   const RotaryInertiaScaling& r = rotary_;
+  nlohmann::json largest = nullptr;  // where the largest factor is
+  if (r.max_factor_dof >= 0) {
+    const int d = cond_.kept[static_cast<std::size_t>(r.max_factor_dof)];
+    for (const Node& nd : system_.model().nodes)
+      for (int k = 0; k < 6; ++k)
+        if (nd.dof[k] == d)
+          largest = {{"node", nd.id}, {"dof", kDofNames[k]}, {"x_m", nd.xyz_m.x()},
+                     {"y_m", nd.xyz_m.y()}, {"z_m", nd.xyz_m.z()},
+                     {"inertia_kgm2", m_[r.max_factor_dof] - scaling_.added[r.max_factor_dof]}};
+  }
   return {{"scheme", "bending rotations (ry, rz) only, own Gershgorin step raised to the target "
                      "(docs/PHYSICS.md 1.1)"},
           {"target", settings_.rotary.target_step_s > 0 ? "target_step_s"
@@ -491,6 +501,7 @@ nlohmann::json ExplicitTrackSolver::rotary_report() const {
           {"passes", r.passes},
           {"added_rotary_inertia_kgm2", r.added_kgm2},
           {"max_inertia_factor", r.max_factor},
+          {"max_inertia_factor_at", largest},
           {"max_added_radius_of_gyration_m", r.max_added_radius_m},
           {"min_rotation_own_step_before_s", r.min_rotation_step_before_s},
           {"min_rotation_own_step_after_s", r.min_rotation_step_after_s},

@@ -133,7 +133,7 @@ RotaryInertiaScaling scale_rotary_inertia(const Eigen::VectorXd& m0, const Eigen
     out.added[r] = dJ;
     out.added_kgm2 += dJ;
     ++out.scaled_dofs;
-    out.max_factor = std::max(out.max_factor, m[r] / m0[r]);
+    if (m[r] / m0[r] > out.max_factor) out.max_factor = m[r] / m0[r], out.max_factor_dof = r;
     out.max_added_radius_m = std::max(out.max_added_radius_m, std::sqrt(dJ / m[t]));
     out.capped_dofs += capped[r];
   }

@@ -43,6 +43,7 @@ struct RotaryInertiaScaling {
   int capped_dofs = 0;               // scaled dofs held at the radius cap (below their target)
   int passes = 0;
   double max_factor = 1;             // max (J + ΔJ)/J
+  int max_factor_dof = -1;           // the dof that has it (reduced index)
   double max_added_radius_m = 0;     // max sqrt(ΔJ_i / m_t(i))
   double min_rotation_step_before_s = 0, min_rotation_step_after_s = 0;  // own steps, bending rotations
   double min_translation_step_after_s = 0;  // own steps of the partner translations, scaled J

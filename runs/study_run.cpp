@@ -146,6 +146,11 @@ StudyRun read_study_run(const std::filesystem::path& dir) {
   if (const auto sub = j.value(base / "subcycling", nlohmann::json());
       sub.is_object() && sub.contains("classes") && sub["classes"].is_array())
     r.subcycling_classes = static_cast<int>(sub["classes"].size());
+  if (const auto rot = j.value(base / "rotary_inertia_scaling", nlohmann::json()); rot.is_object()) {
+    r.rotary_scaled = true;
+    r.added_rotary_inertia_kgm2 =
+        number_at(j, base / "rotary_inertia_scaling" / "added_rotary_inertia_kgm2", report_file);
+  }
   r.gapped_supports = static_cast<long>(number_at(j, base / "gapped_supports", report_file, 0.0));
   // The stretch the figures and differences look at: the run's zone of interest, else its
   // window's (route positions of a wheel).

@@ -56,6 +56,8 @@ struct StudyRun {
   double added_mass_kg = 0;
   long scaled_nodes = 0;
   int subcycling_classes = 0;      // > 0: the explicit track ran multi-rate (report subcycling)
+  bool rotary_scaled = false;      // bending-rotation inertia scaled (track.rotary_inertia_scaling)
+  double added_rotary_inertia_kgm2 = 0;  // its Σ ΔJ
   long gapped_supports = 0;        // > 0: a nonlinear track (voided sleepers)
   RouteZone zone;                  // report.zone_of_interest, else the window's stretch
   std::map<std::string, RouteZone> windows;  // report.windows: every window of the scenario

@@ -130,7 +130,9 @@ std::vector<StudyRow> study_rows(const Study& s) {
 
 nlohmann::json study_table_json(const Study& s, const MachineInfo& m) {
   nlohmann::json rows = nlohmann::json::array();
-  for (const StudyRow& r : study_rows(s))
+  const std::vector<StudyRow> study = study_rows(s);
+  for (std::size_t i = 0; i < study.size(); ++i) {
+    const StudyRow& r = study[i];
     rows.push_back({{"name", r.name},
                     {"mode", r.mode},
                     {"track_solver", r.track_solver},
@@ -144,7 +146,10 @@ nlohmann::json study_table_json(const Study& s, const MachineInfo& m) {
                      r.speedup_vs_implicit_inprocess ? nlohmann::json(*r.speedup_vs_implicit_inprocess)
                                                      : nlohmann::json()},
                     {"max_rel_displacement_diff_pct", r.difference.max_rel_displacement_pct},
-                    {"max_rel_force_diff_pct", r.difference.max_rel_force_pct}});
+                    {"max_rel_force_diff_pct", r.difference.max_rel_force_pct},
+                    {"rotary_inertia_scaling", s.runs[i].rotary_scaled},
+                    {"added_rotary_inertia_kgm2", s.runs[i].added_rotary_inertia_kgm2}});
+  }
   return {{"scenario", s.scenario},
           {"window", s.window ? nlohmann::json(*s.window) : nlohmann::json()},
           {"machine", {{"cpu", m.cpu}, {"cores", m.cores}}},
@@ -178,9 +183,11 @@ std::vector<TextTable> study_text_tables(const Study& s) {
     const StudyRun& r = s.runs[i];
     if (row.role == StudyRole::new_approach) {
       const std::string mc =
-          row.subcycled ? fmt::format("{:g}, subcycled ({} classes)", r.max_added_mass_kg,
-                                      r.subcycling_classes)
-                        : fmt::format("{:g}", r.max_added_mass_kg);
+          (row.subcycled ? fmt::format("{:g}, subcycled ({} classes)", r.max_added_mass_kg,
+                                       r.subcycling_classes)
+                         : fmt::format("{:g}", r.max_added_mass_kg)) +
+          (r.rotary_scaled ? fmt::format(", rotary inertia +{:.3g} kg·m²", r.added_rotary_inertia_kgm2)
+                           : std::string());
       t3.rows.push_back({row.name, mc, microseconds(r.dt_s),
                          fmt::format("{:.4g}", r.added_mass_kg), std::to_string(r.scaled_nodes),
                          seconds(row.cpu_s), ratio(row.speedup_vs_standard),
@@ -233,6 +240,11 @@ std::vector<TextTable> study_text_tables(const Study& s) {
         "subcycled: no mass scaling; the explicit track is multi-rate (nodal-partition "
         "subcycling, docs/PHYSICS.md 1.1): each dof advances at the step of its class, "
         "h0·2^k, and Δt is the largest class's step.");
+  if (std::any_of(s.runs.begin(), s.runs.end(), [](const StudyRun& r) { return r.rotary_scaled; }))
+    t3.notes.push_back(
+        "rotary inertia: the bending rotations' lumped inertia raised until each one's own "
+        "step reaches its target (solver.explicit.rotary_inertia_scaling, docs/PHYSICS.md "
+        "1.1); translational mass unchanged.");
   return {t2, t3};
 }
 

@@ -18,6 +18,9 @@ solver:
     max_added_mass_kg: 0      # cap m_c per node (docs/PHYSICS.md 1.1); 0 = no mass scaling
   explicit:
     subcycling: false         # true: multi-rate classes instead of mass scaling (docs/PHYSICS.md 1.1); dt_s caps the major step (0: 1e-5 s)
+    rotary_inertia_scaling: false   # true: the bending rotations' inertia raised to their translations' own steps, translations untouched (docs/PHYSICS.md 1.1)
+    rotary_inertia_target_step_s: 0 # 0: that translation's step; else raise every bending rotation to this step
+    rotary_inertia_max_radius_m: 0  # cap on the added radius of gyration sqrt(ΔJ/m) (the error bound's r); 0: none
     threads: 1                # 1 | 2: two pay from 20,000 dofs, on two free cores only (docs/PHYSICS.md 1.1)
     active_set:               # rows at rest left out of the loop (docs/PHYSICS.md 1.1)
       enabled: false

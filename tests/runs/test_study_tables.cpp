@@ -122,7 +122,10 @@ TEST(StudyTables, SpeedUpsAndDifferencesFromKnownRuns) {
   EXPECT_EQ(mc50["max_added_mass_kg"], 50.0);
   EXPECT_EQ(mc50["dt_s"], 2e-6);
   EXPECT_EQ(mc50["subcycling"], false);
-  EXPECT_EQ(mc50.size(), 12u);  // the eleven keys and `subcycling`
+  EXPECT_EQ(mc50["rotary_inertia_scaling"], false);
+  EXPECT_EQ(mc50["added_rotary_inertia_kgm2"], 0.0);
+  // The eleven keys, `subcycling` and the two of rotary-inertia scaling.
+  EXPECT_EQ(mc50.size(), 14u);
 
   const auto tables = study_text_tables(study);
   ASSERT_EQ(tables.size(), 2u);
@@ -164,6 +167,37 @@ TEST(StudyTables, SubcycledRunIsMarkedInTable3AndTableJson) {
   EXPECT_EQ(tables[1].rows[0][1], "0, subcycled (3 classes)");
   EXPECT_EQ(tables[1].rows[1][1], "0");
   EXPECT_NE(to_markdown(tables).find("largest class's step"), std::string::npos);
+}
+
+// A subcycled run with rotary-inertia scaling (report track.rotary_inertia_scaling) says so in
+// Table 3 with the inertia it added, and table.json carries both.
+TEST(StudyTables, RotaryScaledRunNamesItsAddedInertia) {
+  vti::test::TempDir root("study_rotary");
+  const auto ref = reference_rows();
+  std::vector<StudyRun> runs;
+  runs.push_back(read_study_run(make_run(root.path, "standard", "implicit", 60, 40, 0, ref)));
+  const auto rot = make_run(root.path, "new-subcycled-rotary", "explicit", 6, 0, 0, ref);
+  {
+    nlohmann::json r = nlohmann::json::parse(std::ifstream(rot / "report.json"));
+    r["track"]["subcycling"] = {{"classes", nlohmann::json::array({{{"class", 0}}, {{"class", 1}}})}};
+    r["track"]["rotary_inertia_scaling"] = {{"added_rotary_inertia_kgm2", 36.37}, {"scaled_dofs", 5990}};
+    std::ofstream(rot / "report.json") << r.dump(2);
+  }
+  runs.push_back(read_study_run(rot));
+  runs.push_back(read_study_run(make_run(root.path, "new-mc0", "explicit", 10, 0, 0, ref)));
+  EXPECT_TRUE(runs[1].rotary_scaled);
+  EXPECT_DOUBLE_EQ(runs[1].added_rotary_inertia_kgm2, 36.37);
+  EXPECT_FALSE(runs[2].rotary_scaled);
+  const Study study = make_study(std::move(runs));
+  const nlohmann::json table = study_table_json(study, {"a CPU", 2, "abc1234"});
+  EXPECT_EQ(table["rows"][1]["rotary_inertia_scaling"], true);
+  EXPECT_DOUBLE_EQ(table["rows"][1]["added_rotary_inertia_kgm2"].get<double>(), 36.37);
+  EXPECT_EQ(table["rows"][2]["rotary_inertia_scaling"], false);
+  const auto tables = study_text_tables(study);
+  ASSERT_EQ(tables[1].rows.size(), 2u);
+  EXPECT_EQ(tables[1].rows[0][1], "0, subcycled (2 classes), rotary inertia +36.4 kg·m²");
+  EXPECT_EQ(tables[1].rows[1][1], "0");
+  EXPECT_NE(to_markdown(tables).find("translational mass unchanged"), std::string::npos);
 }
 
 TEST(StudyTables, RefusesRunsOfAnotherCaseOrWindowAndAStudyWithoutStandard) {

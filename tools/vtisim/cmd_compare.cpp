@@ -36,6 +36,7 @@ struct CompareArgs {
   bool quiet = false;
   bool no_figures = false;
   bool subcycled = false;  // also the unscaled, subcycled new approach (row new-subcycled)
+  bool rotary = false;     // also subcycled with rotary-inertia scaling (new-subcycled-rotary)
 };
 
 vti::runs::StudyOutputOptions output_options(const CompareArgs& a) {
@@ -74,7 +75,8 @@ struct PlannedRun {
 
 // The runs of a study on this scenario.
 std::vector<PlannedRun> plan_runs(const vti::scenario::Scenario& s,
-                                  const std::vector<double>& mass_scaling, bool subcycled) {
+                                  const std::vector<double>& mass_scaling, bool subcycled,
+                                  bool rotary) {
   const bool rigid = s.has("track.type") && s.text("track.type") == "rigid";
   if (rigid)
     throw std::runtime_error(s.display_name() + ": track.type is rigid; a method comparison "
@@ -94,6 +96,11 @@ std::vector<PlannedRun> plan_runs(const vti::scenario::Scenario& s,
       runs.push_back({"new-subcycled",
                       {"--mode", "new", "--set", "solver.mass_scaling.max_added_mass_kg=0",
                        "--set", "solver.explicit.subcycling=true"}});
+    if (rotary)
+      runs.push_back({"new-subcycled-rotary",
+                      {"--mode", "new", "--set", "solver.mass_scaling.max_added_mass_kg=0",
+                       "--set", "solver.explicit.subcycling=true", "--set",
+                       "solver.explicit.rotary_inertia_scaling=true"}});
   } else {
     runs.push_back({"standard", {"--set", "solver.method=implicit"}});
     runs.push_back({"implicit-inprocess", {"--set", "solver.method=newmark"}});
@@ -106,6 +113,12 @@ std::vector<PlannedRun> plan_runs(const vti::scenario::Scenario& s,
                       {"--set", "solver.method=explicit", "--set",
                        "solver.mass_scaling.max_added_mass_kg=0", "--set",
                        "solver.explicit.subcycling=true"}});
+    if (rotary)
+      runs.push_back({"new-subcycled-rotary",
+                      {"--set", "solver.method=explicit", "--set",
+                       "solver.mass_scaling.max_added_mass_kg=0", "--set",
+                       "solver.explicit.subcycling=true", "--set",
+                       "solver.explicit.rotary_inertia_scaling=true"}});
   }
   return runs;
 }
@@ -142,7 +155,7 @@ int run_study(const CompareArgs& a) {
   const auto scenario = a.scenario.load();
   check_window(scenario, a.window);
   const std::vector<PlannedRun> plan =
-      plan_runs(scenario, parse_mass_scaling(a.mass_scaling), a.subcycled);
+      plan_runs(scenario, parse_mass_scaling(a.mass_scaling), a.subcycled, a.rotary);
   std::filesystem::create_directories(a.out / "runs");
   // An older study's outputs must not pass for this one's if a run fails.
   for (const char* old : {"index.html", "table.md", "table.json", "figures.json"}) {
@@ -213,6 +226,10 @@ const CommandRegistration reg{CommandSpec{
                    "Also run the new approach unscaled with multi-rate subcycling "
                    "(solver.explicit.subcycling, docs/PHYSICS.md 1.1): the unscaled physics at "
                    "a cost near the scaled runs'");
+      cmd.add_flag("--rotary", a->rotary,
+                   "Also run the new approach unscaled, subcycled, with the bending rotations' "
+                   "inertia raised to their translations' steps "
+                   "(solver.explicit.rotary_inertia_scaling, docs/PHYSICS.md 1.1)");
       cmd.add_option("--out", a->out, "Output folder of the study (runs in OUT/runs/NAME)")
           ->required();
       cmd.add_option("--jobs", a->jobs,
