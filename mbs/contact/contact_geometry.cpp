@@ -12,6 +12,12 @@ namespace vti::mbs {
 namespace {
 void index_blocks(WheelSamples& w) {
   const std::size_t n = w.h_m.size(), blocks = (n + WheelSamples::kBlock - 1) / WheelSamples::kBlock;
+  if (w.slope.size() != n) w.slope.assign(n, 0.0);
+  w.max_abs_slope = 0, w.max_abs_h_m = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    w.max_abs_slope = std::max(w.max_abs_slope, std::abs(w.slope[j]));
+    w.max_abs_h_m = std::max(w.max_abs_h_m, std::abs(w.h_m[j]));
+  }
   w.block_h_min_m.assign(blocks, 0.0);
   w.block_h_max_m.assign(blocks, 0.0);
   for (std::size_t b = 0; b < blocks; ++b) {
@@ -33,6 +39,12 @@ WheelSamples sample_wheel(const WheelsetContactSetup& s) {
     w.y_profile_m.push_back(y);
     w.e_m.push_back(0.5 * s.back_to_back_m + (y - s.flange_back_pos_m));
     w.h_m.push_back(p.z_at(y) - s.nominal_radius_m);
+  }
+  // dh/de by central differences over the samples (one-sided at the ends).
+  w.slope.resize(w.h_m.size());
+  for (std::size_t i = 0; i < w.h_m.size(); ++i) {
+    const std::size_t a = i > 0 ? i - 1 : i, b = std::min(w.h_m.size() - 1, i + 1);
+    w.slope[i] = b > a ? (w.h_m[b] - w.h_m[a]) / (w.e_m[b] - w.e_m[a]) : 0.0;
   }
   index_blocks(w);
   return w;
@@ -134,6 +146,7 @@ RailGrid place_rail(const RailShape& shape, double origin_eta_m, double origin_z
 WheelOnRail::WheelOnRail(const WheelSamples& w, const RailGrid& g, const SidePose& pose)
     : wheel(&w), rail(&g) {
   cr = std::cos(pose.roll_rad), sr = std::sin(pose.roll_rad), cy = std::cos(pose.yaw_rad);
+  tan_yaw = std::tan(pose.yaw_rad), sin_yaw = std::sin(pose.yaw_rad);
   // Wheel point into the displaced rail's rest frame: P = o + R(-ρ)(W - o - u).
   cq = std::cos(pose.rail_roll_rad), sq = std::sin(pose.rail_roll_rad);
   ox = g.origin_eta_m + pose.rail_u_eta_m, oz = g.origin_z_m + pose.rail_u_z_m;
@@ -142,7 +155,7 @@ WheelOnRail::WheelOnRail(const WheelSamples& w, const RailGrid& g, const SidePos
   last = g.last();
   // Only wheel samples that can lie over the rail: e is increasing, so two binary searches on
   // e against the rail grid's span (widened by what roll and rail motion can shift, 20 mm + |h|·|roll|).
-  const double margin = 0.02 + 0.6 * (std::abs(sr) + std::abs(sq));
+  const double margin = 0.02 + 0.6 * (std::abs(sr) + std::abs(sq)) + w.max_abs_h_m * std::abs(sin_yaw) / cy;
   const double e_lo = (g.eta0_m - pose.eta_m) / cy - margin;
   const double e_hi = (g.eta0_m + g.step_m * last - pose.eta_m) / cy + margin;
   // (A check rail's grid runs over heights: every sample of the wheel's back is tried.)

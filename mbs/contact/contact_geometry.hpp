@@ -19,6 +19,11 @@ namespace vti::mbs {
 // axle (negative), sampled uniformly in the profile's y.
 struct WheelSamples {
   std::vector<double> e_m, h_m, y_profile_m;
+  // dh/de of the profile at each sample (the yawed wheel's silhouette, WheelOnRail), and the
+  // largest |dh/de| and |h|: they bound how far yaw moves a sample. Zero for the back face
+  // (searched against check rails without the silhouette).
+  std::vector<double> slope;
+  double max_abs_slope = 0, max_abs_h_m = 0;
   // Per block of kBlock consecutive samples (block b: samples [b·kBlock, (b+1)·kBlock)), the
   // range of h: with e increasing, it bounds where the block can lie (contact_region_search.hpp).
   static constexpr std::size_t kBlock = 16;
@@ -83,16 +88,32 @@ struct SidePose {
 
 // The rigid map of wheel sample j into the displaced rail's rest frame for one pose, shared by the
 // contact searches so that every sample comes out of the same arithmetic, bit for bit.
+//
+// Yaw: the rail is a prism along x, so what meets it is the wheel's silhouette seen along x, not
+// the lowest points of its profile circles. The circle at axial e, radius ρ = -h, about the axle
+// a = (-sin ψ, cos ψ, 0) has its surface normal ∝ r̂ - ρ'(e) a; it lies in the yz-plane (the
+// silhouette) where the radial direction r̂ = sin θ (cos ψ, sin ψ, 0) - cos θ e_z has
+// sin θ = -ρ' tan ψ = (dh/de) tan ψ. That point lies ρ sin θ cos ψ ahead of the circle's
+// centre (the lead), at lateral e cos ψ + ρ sin θ sin ψ and height -ρ cos θ: the lowest point
+// of the circle raised by ρ (1 - cos θ) ≈ ρ tan²γ ψ²/2, on a circle moved towards the flange.
+// Net, the flange comes ρ tan²γ ψ²/2 lower than the lowest-point curve: 0.47 mm (vertical) on
+// S1002's 70° flank at 16.8 mrad, against an approach of 0.04 mm at 10 kN; on the tread
+// (tan γ ≈ 0.05) below 0.1 µm. (Exact for a rigid wheelset on a straight prismatic rail; the
+// silhouette is the envelope the 3-D first contact of tests/support/first_contact.hpp finds.)
 struct WheelOnRail {
   const WheelSamples* wheel;
   const RailGrid* rail;
   double cr, sr, cy, cq, sq, ox, oz, inv_step, pose_eta, pose_z;
+  double tan_yaw, sin_yaw;
   int last;
   std::size_t j_begin, j_end;  // the wheel samples that can lie over the rail grid
   WheelOnRail(const WheelSamples& w, const RailGrid& g, const SidePose& pose);
   // Sample j; false when it lies beside the rail grid (or is NaN: it must never become an index).
   bool sample(std::size_t j, GapSample& q) const {
-    const double e = wheel->e_m[j] * cy, h = wheel->h_m[j];
+    // sin θ, clamped short of a flank the yaw would turn edge-on (|dh/de tan ψ| = 1).
+    const double st = std::clamp(wheel->slope[j] * tan_yaw, -0.99, 0.99);
+    const double rho = -wheel->h_m[j];
+    const double e = wheel->e_m[j] * cy + rho * st * sin_yaw, h = -rho * std::sqrt(1 - st * st);
     const double wx = pose_eta + cr * e - sr * h, wz = pose_z + sr * e + cr * h;
     const double dx = wx - ox, dz = wz - oz;
     const double eta = rail->origin_eta_m + cq * dx + sq * dz;

@@ -64,6 +64,9 @@ void append_region(std::span<const GapSample> gap, std::size_t j0, std::size_t j
 // of them can lie over the rail grid. The map is linear in (e, h): η = η0 + A cy e + B h,
 // z = z0 - B cy e + A h with A = cos(ρw - ρr), B = sin(ρr - ρw) written with the map's own
 // sines and cosines; over the block's box of (e, h) each term takes its extremes at the ends.
+// Yaw moves each sample onto the silhouette (WheelOnRail): laterally by at most
+// de = |h|max s sin ψ and upwards (h → h cos θ, never downwards) by at most dh = |h|max (1 - cos θ),
+// s = sin θ the largest |dh/de tan ψ|: the box is widened by them.
 double block_bound(const WheelOnRail& m, std::size_t b) {
   constexpr double kRounding = 1e-9;  // m: far above the few 1e-16 m of rounding in the map
   const WheelSamples& w = *m.wheel;
@@ -75,9 +78,13 @@ double block_bound(const WheelOnRail& m, std::size_t b) {
   const double h0 = w.block_h_min_m[b], h1 = w.block_h_max_m[b];
   const double dx = m.pose_eta - m.ox, dz = m.pose_z - m.oz;
   const double eta_c = g.origin_eta_m + m.cq * dx + m.sq * dz, z_c = g.origin_z_m - m.sq * dx + m.cq * dz;
-  const double eta_lo = eta_c + std::min(A * e0, A * e1) + std::min(B * h0, B * h1) - kRounding;
-  const double eta_hi = eta_c + std::max(A * e0, A * e1) + std::max(B * h0, B * h1) + kRounding;
-  const double z_lo = z_c + std::min(-B * e0, -B * e1) + std::min(A * h0, A * h1) - kRounding;
+  const double st = std::min(0.99, w.max_abs_slope * std::abs(m.tan_yaw));
+  const double de = w.max_abs_h_m * st * std::abs(m.sin_yaw), dh = w.max_abs_h_m * (1 - std::sqrt(1 - st * st));
+  const double widen = std::abs(A) * de + std::abs(B) * dh;
+  const double eta_lo = eta_c + std::min(A * e0, A * e1) + std::min(B * h0, B * h1) - widen - kRounding;
+  const double eta_hi = eta_c + std::max(A * e0, A * e1) + std::max(B * h0, B * h1) + widen + kRounding;
+  const double z_lo = z_c + std::min(-B * e0, -B * e1) + std::min(A * h0, A * h1) - std::abs(B) * de -
+                      (A < 0 ? -A * dh : 0.0) - kRounding;
   const double u_lo = (eta_lo - g.eta0_m) * m.inv_step, u_hi = (eta_hi - g.eta0_m) * m.inv_step;
   if (u_hi < 0 || u_lo > m.last) return -std::numeric_limits<double>::infinity();
   if (!(u_lo <= u_hi)) return std::numeric_limits<double>::quiet_NaN();  // NaN pose: no bound

@@ -52,8 +52,9 @@ struct WheelsetKinematics {
 
 struct ContactPatch {
   int rail = 0;                    // index in the side's rail list
-  double x_m = 0;                  // patch centre ahead of the wheel centre (yaw shifts it,
-                                   // first order: x = r·tan(contact angle)·yaw, mirrored right)
+  double x_m = 0;                  // patch centre ahead of the centre of its profile circle along
+                                   // the track (yaw shifts it): the wheel's material point's lead,
+                                   // = lead_m (first order r·tan(contact angle)·yaw, mirrored right)
   double y_rail_m = 0;             // patch centre, lateral coordinate in the rail profile
   double y_wheel_m = 0;            // patch centre, lateral coordinate in the wheel profile
   double y_track_m = 0;            // patch centre, lateral position in the track frame
@@ -69,7 +70,7 @@ struct ContactPatch {
   // Exact contact kinematics (creepage_kinematics.hpp): the wheel's material point at the patch
   // centre (track frame), the contact normal into the wheel and the rolling direction t1 (the
   // patch frame's lateral axis is t2 = normal × t1), and how far the point lies ahead of the
-  // centre of its profile circle (x_m above is the first-order estimate of this lead).
+  // centre of its profile circle (the same as x_m).
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   Eigen::Vector3d rolling_direction = Eigen::Vector3d::UnitX();
@@ -150,7 +151,9 @@ struct WheelsetContactSetup {
   std::array<std::vector<RailPlacement>, 2> rails;  // rails[Side]: every rail that can touch
   WheelRailMaterial material;
   NormalMethod normal = NormalMethod::semi_hertz;
-  TangentialMethod tangential = TangentialMethod::fastsim_strip;
+  // The scenarios' and `vtisim contact`'s default (scenario/contact_config.cpp): exact in the linear
+  // limit for any mix of creepages and spin (docs/PHYSICS.md §4).
+  TangentialMethod tangential = TangentialMethod::fastsim_3flex;
   double grid_step_m = 1e-4;      // lateral sampling of both profiles for the contact search
   // Two regions of interpenetration on the same rail are one patch when the gap between them is
   // narrower than this along the rail surface and shallower than the shallower region's depth

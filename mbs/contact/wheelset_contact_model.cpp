@@ -343,8 +343,6 @@ void WheelsetContactModel::Impl::patch(Side side, int rail_index, const RailGrid
   const double z_c = grid.origin_z_m + pose.rail_u_z_m + sq * px + cq * pz;
   cp.y_track_m = sg * eta_c;
   cp.z_track_m = z_c;
-  // First-order shift by yaw, at most one radius (a normal near 90°, on a check rail, has tan γ → ∞).
-  cp.x_m = std::clamp(radius * std::tan(gamma_c) * sg * k.yaw_rad, -radius, radius);
   cp.Fn_N = strips.normal_force_N;
   cp.semi_axis_a_m = setup.normal == NormalMethod::hertz ? strips.a_m : a_max;
   if (setup.normal == NormalMethod::exact) {
@@ -380,6 +378,10 @@ void WheelsetContactModel::Impl::patch(Side side, int rail_index, const RailGrid
   cp.normal = n;
   cp.rolling_direction = t1;
   cp.lead_m = kin.lead_m;
+  // The exact lead of the material point, a point of its profile circle (the first-order r·tan γ·ψ
+  // differs by 0.12 % on the flange at 16.8 mrad and grows without bound as the normal nears the
+  // horizontal, on a check rail).
+  cp.x_m = kin.lead_m;
   cp.creep_x = cr.xi_x;
   cp.creep_y = cr.xi_y;
   cp.spin_1_per_m = cr.spin_1pm;
@@ -460,16 +462,23 @@ WheelsetContactModel::Impl::SideResult WheelsetContactModel::Impl::side_for_load
   const double touch = start.max_vertical_penetration;
   SideResult r;
   // The exact tangential problem costs far more than the normal one: the load iteration runs
-  // on the normal problem with the tangential forces' vertical part from the last full solve
-  // added, then one full solve corrects that part (twice at most; it barely moves with δ).
+  // on the normal problem alone, with the vertical part of the tangential forces from the last
+  // full solve taken as a fraction of the normal forces' vertical part, then one full solve
+  // updates that fraction. A fraction, not a fixed force: in full slip (the flange under yaw)
+  // the traction is μ p, proportional to the load, and its vertical part there is 0.7 of the
+  // normal one; an additive correction then oscillates (10 → 3 → 7.9 kN of normal part) and
+  // three passes left the wheel at 13.5 kN instead of 10 kN. The fraction barely moves with δ,
+  // so this converges in two or three full solves.
   const bool deferred = setup.tangential == TangentialMethod::exact;
-  double tangential_part = 0, delta_last = 0;
-  for (int pass = 0; pass < (deferred ? 3 : 1); ++pass) {
+  double tangential_fraction = 0, delta_last = 0;
+  constexpr int kMaxPasses = 8;
+  for (int pass = 0; pass < (deferred ? kMaxPasses : 1); ++pass) {
     const double target = std::cbrt(load * load);
+    auto vertical = [&] { return std::max(0.0, -r.contact.force_on_rail_N.z() * (1 + tangential_fraction)); };
     auto f = [&](double delta) {
       delta_last = delta;
       r = evaluate_side(side, k, {}, grids, touch - delta, deferred);
-      const double v = std::max(0.0, -r.contact.force_on_rail_N.z() + tangential_part);
+      const double v = vertical();
       return std::cbrt(v * v) - target;
     };
     double lo = 0, flo = -target, hi = 1e-4, fhi = f(hi);
@@ -484,8 +493,7 @@ WheelsetContactModel::Impl::SideResult WheelsetContactModel::Impl::side_for_load
       x = lo - flo * (hi - lo) / (fhi - flo);
       if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
       const double fx = f(x);
-      const double v = std::max(0.0, -r.contact.force_on_rail_N.z() + tangential_part);
-      if (std::abs(v - load) <= 1e-7 * load) break;
+      if (std::abs(vertical() - load) <= 1e-7 * load) break;
       if (fx < 0) {
         lo = x, flo = fx;
       } else {
@@ -495,8 +503,12 @@ WheelsetContactModel::Impl::SideResult WheelsetContactModel::Impl::side_for_load
     if (!deferred) break;
     const double normal_part = -r.contact.force_on_rail_N.z();
     r = evaluate_side(side, k, {}, grids, touch - delta_last, false);
-    tangential_part = -r.contact.force_on_rail_N.z() - normal_part;
-    if (std::abs(-r.contact.force_on_rail_N.z() - load) <= 1e-6 * load) break;
+    const double total = -r.contact.force_on_rail_N.z();
+    if (std::abs(total - load) <= 1e-6 * load) break;
+    if (pass + 1 == kMaxPasses)
+      throw std::runtime_error("contact: the exact solver's load iteration did not converge (vertical force " +
+                               std::to_string(total) + " N for a load of " + std::to_string(load) + " N)");
+    if (normal_part > 0) tangential_fraction = total / normal_part - 1;
   }
   return r;
 }

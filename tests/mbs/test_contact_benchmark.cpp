@@ -24,13 +24,14 @@ using namespace vti::mbs;
 namespace {
 const std::string kData = VTI_TEST_DATA_DIR;
 
-WheelsetContactModel benchmark_model() {
+WheelsetContactModel benchmark_model(NormalMethod normal = NormalMethod::semi_hertz,
+                                     TangentialMethod tangential = TangentialMethod::fastsim_3flex) {
   WheelsetContactSetup s;
   s.wheel_profile = read_profile_file(kData + "/profiles/MBench_S1002_v3.prw", ProfileRole::wheel);
   const Profile rail = read_profile_file(kData + "/profiles/MBench_UIC60_v3.prr", ProfileRole::rail);
   for (auto& side : s.rails) side = {RailPlacement::at_gauge(rail, 0.0, 1.435)};  // canted in the file
-  s.normal = NormalMethod::semi_hertz;
-  s.tangential = TangentialMethod::fastsim_3flex;
+  s.normal = normal;
+  s.tangential = tangential;
   return WheelsetContactModel(std::move(s));
 }
 }  // namespace
@@ -60,14 +61,15 @@ TEST(ContactBenchmark, DefaultFastMethodAgainstStoredExactSolution) {
     EXPECT_NEAR(fast.Fy_N, c["fastsim_3flex"]["Fy_N"].get<double>(), 1e-6 * std::max(1.0, std::abs(ey)));
     const std::string where = c["wheel"].get<std::string>() + " wheel, y " + std::to_string(k.y_m * 1e3) + " mm";
     // Bounds: the measured deviation of this method (bench contact-benchmark, deviation relative
-    // to max(|F_exact|, 0.02 μN)) plus 2 points. Measured Fx / Fy: y 2.5 mm tread, left 2.6 % /
-    // 0.6 %, right 12.5 % / 0.6 % (near full lateral slip: Fx is 8 % of μN); y 5 mm, left (two
-    // patches) 4.8 % / 0.2 %, right 9.4 % / 0.0 %; y 10 mm, yaw 24 mrad, left on the flange
-    // 19.9 % / 5.2 %, right 4.9 % / 0.0 %. A lost spin term or a wrong flexibility moves them by
-    // tens of percent (SHE: 26 % / 3.4 % on the flange, fastsim_strip on the combined grid cases 20 %+).
+    // to max(|F_exact|, 0.02 μN)) plus 2 points. Measured Fx / Fy: y 2.5 mm tread, left 1.5 % /
+    // 0.4 %, right 0.9 % / 0.5 % (near full lateral slip: Fx is 8 % of μN); y 5 mm, left (two
+    // patches) 0.0 % / 0.0 %, right 0.3 % / 0.0 %; y 10 mm, yaw 24 mrad, left on the flange in full
+    // slip 0.9 % / 0.0 %, right 0.1 % / 0.0 %. A traction clamped along (ξ/L1, η/L2) instead of the
+    // slip moves them by 10-20 % (before the slip law: right 12.5 % at 2.5 mm, flange 12-15 %), SHE
+    // is 13 % / 18 % off on the right tread and the flange.
     struct Bound { double y_mm; int wheel; double bx, by; };
-    constexpr Bound bounds[] = {{2.5, 0, 0.046, 0.026}, {2.5, 1, 0.145, 0.026}, {5.0, 0, 0.068, 0.022},
-                                {5.0, 1, 0.114, 0.02},  {10.0, 0, 0.219, 0.072}, {10.0, 1, 0.069, 0.02}};
+    constexpr Bound bounds[] = {{2.5, 0, 0.035, 0.024}, {2.5, 1, 0.029, 0.025}, {5.0, 0, 0.02, 0.02},
+                                {5.0, 1, 0.023, 0.02},  {10.0, 0, 0.029, 0.02}, {10.0, 1, 0.021, 0.02}};
     double bx = -1, by = -1;
     for (const auto& b : bounds)
       if (std::abs(b.y_mm - k.y_m * 1e3) < 1e-9 && b.wheel == w) bx = b.bx, by = b.by;
@@ -77,4 +79,37 @@ TEST(ContactBenchmark, DefaultFastMethodAgainstStoredExactSolution) {
     ++checked;
   }
   EXPECT_EQ(checked, 6);
+}
+
+// The left flange at 7 mm, yaw 16.8 mrad: full slip, where the tangential force's vertical part
+// is 0.7 of the normal force's (the traction is μ p there, proportional to the load). The exact
+// solver's load iteration must still meet the load: it used to correct the tangential part as a
+// fixed force from the last full solve, three passes, and left this wheel at 13.5 kN for 10 kN
+// (docs/PHYSICS.md §4), which made the semi-Hertz flange force look 27 % low (16.6 vs 22.7 kN).
+// Solved at the same load, the two normal problems on the same undeformed distance agree.
+TEST(ContactBenchmark, ExactSolverMeetsTheLoadOnTheYawedFlange) {
+  const auto exact = benchmark_model(NormalMethod::exact, TangentialMethod::exact);
+  const auto fast = benchmark_model();
+  WheelsetKinematics k;
+  k.y_m = 7e-3;
+  k.yaw_rad = 2.4e-3 * 7;
+  k.speed_mps = 2;
+  k.spin_rad_s = k.speed_mps / exact.setup().nominal_radius_m;
+  const double load = 10e3;
+  const auto& rails = exact.setup().rails[0];
+  const auto e = exact.evaluate_wheel_for_load(Side::left, k, rails, load);
+  const auto f = fast.evaluate_wheel_for_load(Side::left, k, rails, load);
+  ASSERT_EQ(e.patches.size(), 1u);
+  ASSERT_EQ(f.patches.size(), 1u);
+  // The iteration's own tolerance is 1e-6 of the load (the old iteration: 35 % over).
+  EXPECT_NEAR(-e.force_on_rail_N.z(), load, 1e-6 * load);
+  // Full slip on the flange, with the tangential force carrying a large share of the vertical
+  // load: the case the iteration has to handle (measured: 0 adhesion elements of 194; Fn cos γ
+  // 5.88 kN of the 10 kN).
+  EXPECT_EQ(e.patches[0].adhesion_elements, 0);
+  EXPECT_LT(e.patches[0].Fn_N * std::cos(e.patches[0].contact_angle_rad), 0.7 * load);
+  // Normal force: semi-Hertz 16.92 kN against the exact 16.97 kN (-0.3 %), contact angle
+  // 1.2159 vs 1.2170 rad. Bounds: 1 % and 0.005 rad (27 % apart, as before: both fail).
+  EXPECT_NEAR(f.patches[0].Fn_N / e.patches[0].Fn_N, 1, 0.01);
+  EXPECT_NEAR(f.patches[0].contact_angle_rad, e.patches[0].contact_angle_rad, 0.005);
 }

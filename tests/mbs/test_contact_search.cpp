@@ -1,5 +1,5 @@
 // Contact search of the whole model: rest position, several patches per wheel/rail pair,
-// rail motion as relative motion, and the first-order shift of the patch by yaw.
+// rail motion as relative motion, the shift of the patch by yaw and the yawed wheel's silhouette.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -95,6 +95,40 @@ TEST(ContactSearch, RailMotionIsRelativeMotion) {
   }
 }
 
+TEST(ContactSearch, YawedFlangeTouchesAtTheWheelsSilhouette) {
+  // The benchmark's flange case (7 mm, 16.8 mrad): the rail, a prism along x, meets the yawed
+  // wheel's silhouette seen along x, which on the 70° flank lies ρ tan²γ ψ²/2 ≈ 0.47 mm below the
+  // lowest points of the profile circles (contact_geometry.hpp). Reference: the 3-D brute-force
+  // first contact (tests/support/first_contact.hpp), its axle height when the wheel first touches.
+  const WheelsetContactModel m(s1002_on_60e1());
+  auto k = rolling(0);
+  k.y_m = 0.007;
+  k.yaw_rad = 0.0168;
+  const vti::test::PlacedRail60E1 rail;
+  const auto ref = vti::test::s1002_on_60e1_first_contact_yawed(k.y_m, k.yaw_rad, rail);
+  // First touch of the left wheel: bisection on the height of the wheelset.
+  double lo = -0.01, hi = 0.01;
+  for (int i = 0; i < 60; ++i) {
+    k.z_m = 0.5 * (lo + hi);
+    (m.evaluate(k, {}).wheel[0].patches.empty() ? hi : lo) = k.z_m;
+  }
+  const double touch = m.rest_axle_height_m() + k.z_m;
+  // Measured: the model's touch 0.3 µm from the reference (the lowest-point curve: 0.45 mm
+  // below it). Bound 5 µm: the 0.1 mm sampling of the profiles on a flank of slope 2.7.
+  EXPECT_NEAR(touch, ref.axle_height_m, 5e-6);
+  // At 1 kN the patch sits at the first contact: its lead (x_m, the exact one of the material
+  // point) and profile coordinate. Measured: x 22.13 vs 21.89 mm (+1.1 %), y_wheel -39.10 vs
+  // -39.08 mm. The lead follows the patch's normal, the rail's normal on its R13 corner, where the
+  // patch centre 0.02 mm from the first contact (0.1 mm sampling) turns it by 0.004 rad, tan γ by
+  // 1.1 %. Bounds: 2 % and 0.1 mm (no lead or the wrong sign: 100 %).
+  k.z_m = 0;
+  const auto f = m.evaluate_for_load(k, 1e3);
+  ASSERT_EQ(f.wheel[0].patches.size(), 1u);
+  const auto& p = f.wheel[0].patches[0];
+  EXPECT_NEAR(p.x_m / ref.x_m, 1, 2e-2) << "x = " << p.x_m * 1e3 << " mm, reference " << ref.x_m * 1e3;
+  EXPECT_NEAR(p.y_wheel_m, ref.y_wheel_m, 0.1e-3);
+}
+
 TEST(ContactSearch, YawShiftsThePatchAlongTheRail) {
   const WheelsetContactModel m(s1002_on_60e1());
   auto k = rolling(0);
@@ -110,14 +144,15 @@ TEST(ContactSearch, YawShiftsThePatchAlongTheRail) {
   const auto ref_r = vti::test::s1002_on_60e1_first_contact_yawed(-k.y_m, -k.yaw_rad, rail);  // mirrored
   EXPECT_NEAR(ref_l.x_m, 6.50e-3, 0.01e-3);
   // Light load (1 kN): the patch is small and sits at the first contact. Measured: left x
-  // 6.514 mm (+0.2 %), y_wheel -38.80 mm (0.04 mm); right x -0.020 mm (0.002 mm). Bounds:
-  // 1 %, 0.1 mm, 0.01 mm (a shift taken from the loaded patch's 68.8°, or the cant's angle,
-  // is 6 % or more off; the wrong sign or no shift is 100 %).
+  // 6.430 mm (-1.1 %: the patch centre 0.036 mm from the first contact on the rail's R13 corner,
+  // its normal 0.003 rad flatter; yawed_flange test above), y_wheel -38.80 mm (0.04 mm); right x
+  // -0.020 mm (0.002 mm). Bounds: 2 %, 0.1 mm, 0.01 mm (a shift taken from the loaded patch's
+  // 68.8°, or the cant's angle, is 6 % or more off; the wrong sign or no shift is 100 %).
   {
     const auto f = m.evaluate_for_load(k, 1e3);
     ASSERT_EQ(f.wheel[0].patches.size(), 1u);
     const auto& p = f.wheel[0].patches[0];
-    EXPECT_NEAR(p.x_m / ref_l.x_m, 1, 1e-2) << "x = " << p.x_m * 1e3 << " mm";
+    EXPECT_NEAR(p.x_m / ref_l.x_m, 1, 2e-2) << "x = " << p.x_m * 1e3 << " mm";
     EXPECT_NEAR(p.y_wheel_m, ref_l.y_wheel_m, 0.1e-3);
     const auto& q = f.wheel[1].patches[0];
     EXPECT_NEAR(q.x_m, ref_r.x_m, 0.01e-3) << "x = " << q.x_m * 1e3 << " mm";

@@ -93,6 +93,7 @@ struct YawedFirstContact {
   double x_m = 0;        // ahead of the centre of the touching wheel circle (on the axle)
   double y_track_m = 0;  // lateral, track frame
   double y_wheel_m = 0;  // profile coordinate of the touching wheel circle
+  double axle_height_m = 0;  // height of the axle above the track plane when the wheel first touches
 };
 
 // The same left wheel yawed by `yaw_rad` about the vertical through the wheelset centre: the
@@ -124,7 +125,7 @@ inline YawedFirstContact s1002_on_60e1_first_contact_yawed(double y_ws_m, double
   search(best_y - 2e-4, best_y + 2e-4, 2e-6, best_t - 2e-3, best_t + 2e-3, 2e-5);
   const Point p = at(best_y, best_t);
   const double x_circle_centre = -(d0 + best_y) * sy;
-  return {p.x - x_circle_centre, p.y, best_y};
+  return {p.x - x_circle_centre, p.y, best_y, -p.gap};
 }
 
 }  // namespace vti::test
