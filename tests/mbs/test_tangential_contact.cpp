@@ -169,10 +169,10 @@ TEST(ThreeFlexibilitiesAndStripTheory, SaturateToCoulomb) {
 TEST(ThreeFlexibilities, FullSlipTractionOpposesTheRigidSlip) {
   // Coulomb's law in full slip without spin: the rigid slip (ξx, ξy) is the same at every point,
   // so the force is -μN (ξx, ξy)/|(ξx, ξy)| (Kalker 1990, §1.3). On slender and wide patches
-  // (a/b 0.13 and 7.9) C11 and C22 differ by up to 48 %: a traction built up along
-  // (ξx/L1, ξy/L2) and clamped to μp points up to 8° off (measured before the slip law: the
-  // direction 0.14 rad off at a/b 0.13). Bound: 2 mrad (the adhesion sliver at the leading edge;
-  // measured below 0.5 mrad).
+  // (a/b 0.13 and 7.9) C11 and C22 differ: a traction built up along (ξx/L1, ξy/L2) and clamped
+  // to μp tends to the direction of (C11 ξx, C22 ξy), 0.15 / 0.12 rad off at a/b 0.13 and
+  // 0.047 / 0.031 rad at 7.9 for these two mixes (what the slip law removes). Measured now: below
+  // 1e-6 rad, |F| = μN to 1e-5. Bounds: 1e-4 rad and 1e-3.
   for (const double B_over_A : {0.04, 25.0}) {
     const double A = 1 / (2 * 0.46);
     const double N = 50e3;
@@ -180,8 +180,8 @@ TEST(ThreeFlexibilities, FullSlipTractionOpposesTheRigidSlip) {
     for (const Creepages c : {Creepages{0.03, 0.03, 0}, Creepages{-0.02, 0.05, 0}}) {
       const auto f = fastsim_three_flexibilities(patch, c, kSteel);
       const double angle = std::atan2(f.Fy_N, f.Fx_N), expected = std::atan2(-c.xi_y, -c.xi_x);
-      EXPECT_NEAR(std::remainder(angle - expected, 2 * M_PI), 0, 2e-3) << "a/b " << patch.a_m / patch.b_m;
-      EXPECT_NEAR(std::hypot(f.Fx_N, f.Fy_N) / (kSteel.friction * N), 1, 0.01);
+      EXPECT_NEAR(std::remainder(angle - expected, 2 * M_PI), 0, 1e-4) << "a/b " << patch.a_m / patch.b_m;
+      EXPECT_NEAR(std::hypot(f.Fx_N, f.Fy_N) / (kSteel.friction * N), 1, 1e-3);
     }
   }
 }
