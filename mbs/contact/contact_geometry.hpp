@@ -113,7 +113,11 @@ struct WheelOnRail {
     // sin θ, clamped short of a flank the yaw would turn edge-on (|dh/de tan ψ| = 1).
     const double st = std::clamp(wheel->slope[j] * tan_yaw, -0.99, 0.99);
     const double rho = -wheel->h_m[j];
-    const double e = wheel->e_m[j] * cy + rho * st * sin_yaw, h = -rho * std::sqrt(1 - st * st);
+    // cos θ: its series where |sin θ| < 0.05 (the tread, every sample without yaw; next term
+    // sin⁶θ/16 < 1e-9, 0.5 nm on the radius), which keeps the sqrt out of the hot loop there.
+    const double st2 = st * st;
+    const double ct = st2 < 2.5e-3 ? 1 - st2 * (0.5 + 0.125 * st2) : std::sqrt(1 - st2);
+    const double e = wheel->e_m[j] * cy + rho * st * sin_yaw, h = -rho * ct;
     const double wx = pose_eta + cr * e - sr * h, wz = pose_z + sr * e + cr * h;
     const double dx = wx - ox, dz = wz - oz;
     const double eta = rail->origin_eta_m + cq * dx + sq * dz;
