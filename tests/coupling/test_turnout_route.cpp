@@ -39,6 +39,21 @@ const coupling::RailNearWheel* find(const RailsNearWheel& near, const TurnoutRou
   return nullptr;
 }
 
+// The rails each wheel can touch, as WheelsetContactModel::evaluate takes them.
+std::array<std::span<const mbs::RailPlacement>, 2> touching_rails(const RailsNearWheel (&near)[2]) {
+  return {std::span<const mbs::RailPlacement>(near[0].placements.data(), near[0].touching),
+          std::span<const mbs::RailPlacement>(near[1].placements.data(), near[1].touching)};
+}
+
+// A wheelset rolling at 1 m/s (r0 = 0.46 m), lowered by `z_m`.
+mbs::WheelsetKinematics rolling_at_1mps(double z_m) {
+  mbs::WheelsetKinematics kin;
+  kin.speed_mps = 1.0;
+  kin.spin_rad_s = 1.0 / 0.46;
+  kin.z_m = z_m;
+  return kin;
+}
+
 TEST(TurnoutRoute, ThroughRouteRailsArcLengthsAndBladeWidth) {
   Fixture f;
   const TurnoutRoute route(f.layout, f.params.geometry, TurnoutRouteName::through);
@@ -138,13 +153,8 @@ TEST(TurnoutRoute, OpenBladeIsSearchedAndCarriesNothingAtNormalGauge) {
   const auto* blade = find(near[0], route, 0, "switch_left");
   ASSERT_NE(blade, nullptr);
   const std::size_t k = static_cast<std::size_t>(blade - near[0].rails.data());
-  const std::array<std::span<const mbs::RailPlacement>, 2> rails{
-      std::span<const mbs::RailPlacement>(near[0].placements.data(), near[0].touching),
-      std::span<const mbs::RailPlacement>(near[1].placements.data(), near[1].touching)};
-  mbs::WheelsetKinematics kin;
-  kin.speed_mps = 1.0;
-  kin.spin_rad_s = 1.0 / 0.46;
-  kin.z_m = -1e-4;
+  const auto rails = touching_rails(near);
+  auto kin = rolling_at_1mps(-1e-4);
   for (double shift = 0; shift <= 10e-3 + 1e-12; shift += 1e-3) {
     kin.y_m = -shift;
     const auto r = model.evaluate(kin, {}, rails);
@@ -225,13 +235,8 @@ TEST(TurnoutRoute, CheckRailTakesTheBackOfTheFlangeOfAWheelsetShiftedTowardsTheF
   EXPECT_EQ(near[0].placements[check - near[0].rails.data()].face, mbs::RailFace::check);
   const std::size_t k = static_cast<std::size_t>(check - near[0].rails.data());
   ASSERT_LT(k, near[0].touching);
-  const std::array<std::span<const mbs::RailPlacement>, 2> rails{
-      std::span<const mbs::RailPlacement>(near[0].placements.data(), near[0].touching),
-      std::span<const mbs::RailPlacement>(near[1].placements.data(), near[1].touching)};
-  mbs::WheelsetKinematics kin;
-  kin.speed_mps = 1.0;
-  kin.spin_rad_s = 1.0 / 0.46;
-  kin.z_m = -1e-4;
+  const auto rails = touching_rails(near);
+  auto kin = rolling_at_1mps(-1e-4);
   double first_touch = 0;
   Eigen::Vector3d on_wheel = Eigen::Vector3d::Zero();
   for (double shift = 0; shift <= 8e-3 + 1e-12; shift += 1e-4) {
@@ -295,13 +300,8 @@ TEST(TurnoutRoute, CurvedBladeLoweredLessMeetsTheFlangeOnItsStraightFlank) {
     t.lowering = blade->lowering_m;
     const mbs::RailPlacement& pl = near[0].placements[k];
     t.top_below_stock = -(pl.z_origin_m + mbs::highest_point(mbs::inclined_profile(pl.profile, pl.cant_rad)).z_m);
-    const std::array<std::span<const mbs::RailPlacement>, 2> rails{
-        std::span<const mbs::RailPlacement>(near[0].placements.data(), near[0].touching),
-        std::span<const mbs::RailPlacement>(near[1].placements.data(), near[1].touching)};
-    mbs::WheelsetKinematics kin;
-    kin.speed_mps = 1.0;
-    kin.spin_rad_s = 1.0 / 0.46;
-    kin.z_m = -1e-4;
+    const auto rails = touching_rails(near);
+    auto kin = rolling_at_1mps(-1e-4);
     for (double shift = 0; shift <= 0.020 + 1e-12 && t.shift < 0; shift += 5e-5) {
       kin.y_m = shift;
       if (model.evaluate(kin, {}, rails).wheel[0].force_on_each_rail_N[k].norm() == 0) continue;
@@ -360,9 +360,7 @@ Share right_wheel_share(const TurnoutRoute& route, const mbs::WheelsetContactMod
                         double s, double W) {
   RailsNearWheel near[2];
   for (int side = 0; side < 2; ++side) route.rails_near(side, s, near[side]);
-  const std::array<std::span<const mbs::RailPlacement>, 2> rails{
-      std::span<const mbs::RailPlacement>(near[0].placements.data(), near[0].touching),
-      std::span<const mbs::RailPlacement>(near[1].placements.data(), near[1].touching)};
+  const auto rails = touching_rails(near);
   mbs::WheelsetKinematics k;
   k.speed_mps = 1.0;
   k.spin_rad_s = 1.0 / 0.46;

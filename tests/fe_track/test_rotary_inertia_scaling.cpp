@@ -14,6 +14,7 @@
 #include "fe_track/subcycling.hpp"
 #include "fe_track/track_builder.hpp"
 #include "fe_track/track_solver_factory.hpp"
+#include "support/refined_track.hpp"
 
 using namespace vti;
 
@@ -46,15 +47,7 @@ const fe::Node& rail_node_at(const fe::TrackModel& model, double s) {
   throw std::runtime_error("no rail node there");
 }
 
-fe::TrackParams refined(double length_m) {  // as tests/fe_track/test_subcycling.cpp
-  fe::TrackParams p;
-  p.length_m = length_m;
-  p.mesh.element_length_m = 0.12;
-  p.mesh.refined_halfwidth_m = 0.06;
-  p.mesh.refined_element_length_m = 0.012;
-  p.subgrade.enabled = true;
-  return p;
-}
+fe::TrackParams refined(double length_m) { return test::refined_track(length_m); }
 
 }  // namespace
 

@@ -13,20 +13,13 @@
 #include "fe_track/static_preload.hpp"
 #include "fe_track/track_builder.hpp"
 #include "fe_track/track_solver_factory.hpp"
+#include "support/refined_track.hpp"
 
 using namespace vti;
 
 namespace {
 
-fe::TrackParams refined(double length_m) {
-  fe::TrackParams p;
-  p.length_m = length_m;
-  p.mesh.element_length_m = 0.12;
-  p.mesh.refined_halfwidth_m = 0.06;
-  p.mesh.refined_element_length_m = 0.012;
-  p.subgrade.enabled = true;
-  return p;
-}
+fe::TrackParams refined(double length_m) { return test::refined_track(length_m); }
 
 fe::TrackParams undamped(fe::TrackParams p) {
   p.pad.c_x_Ns_per_m = p.pad.c_y_Ns_per_m = p.pad.c_z_Ns_per_m = p.pad.c_roll_Nms_per_rad = 0;
