@@ -63,7 +63,7 @@ std::int64_t Coupler::loop(std::int64_t first_step) {
     const auto states = exchange(n, t_, loads);
     {
       auto scope = times_.measure(Phase::vehicle);
-      vehicle_.set_rail_states(states);
+      vehicle_.set_rail_states(states, dt);
       vehicle_.advance(dt);
     }
     t_ = t_next;

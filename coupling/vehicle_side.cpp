@@ -2,6 +2,7 @@
 
 #include "mbs/contact/wheelset_kinematics_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -41,8 +42,46 @@ double VehicleSide::static_wheel_load_N() const {
   return vehicle_.total_mass_kg() * mbs::kGravity_m_per_s2 / (2.0 * mbs::kWheelsetCount);
 }
 
+namespace {
+
+std::array<double, 5> velocities(const mbs::WheelsetKinematics& k) {
+  return {k.vy_mps, k.vz_mps, k.roll_rate_rad_s, k.yaw_rate_rad_s, k.spin_rad_s};
+}
+
+// The rail's motion the creepages see (docs/PHYSICS.md 4, "Creep relaxation"): positions as the
+// track gives them (the normal problem), velocities moved from those seen at the last step
+// (`seen`) towards the track's by the weight `toward`.
+mbs::RailMotion relaxed_rail_motion(const RailState& s, const mbs::RailMotion& seen, double toward) {
+  mbs::RailMotion m = to_rail_motion(s);
+  if (toward >= 1) return m;
+  m.vy_mps = seen.vy_mps + toward * (m.vy_mps - seen.vy_mps);
+  m.vz_mps = seen.vz_mps + toward * (m.vz_mps - seen.vz_mps);
+  m.roll_rate_rad_s = seen.roll_rate_rad_s + toward * (m.roll_rate_rad_s - seen.roll_rate_rad_s);
+  return m;
+}
+
+}  // namespace
+
+double VehicleSide::relaxation_weight(double dt_s) const {
+  const double l = settings_.creep_relaxation_length_m;
+  return l > 0 && dt_s > 0 ? -std::expm1(-settings_.speed_mps * dt_s / l) : 1.0;
+}
+
+mbs::WheelsetKinematics VehicleSide::contact_kinematics(int ws) const {
+  mbs::WheelsetKinematics k = vehicle_.wheelset_kinematics(ws);
+  if (relaxing_) {
+    const auto& v = relaxed_velocity_[ws];
+    k.vy_mps = v[0];
+    k.vz_mps = v[1];
+    k.roll_rate_rad_s = v[2];
+    k.yaw_rate_rad_s = v[3];
+    k.spin_rad_s = v[4];
+  }
+  return k;
+}
+
 mbs::WheelsetContactForces VehicleSide::evaluate_on_turnout(int ws) const {
-  const mbs::WheelsetKinematics k = vehicle_.wheelset_kinematics(ws);
+  const mbs::WheelsetKinematics k = contact_kinematics(ws);
   const double s = vehicle_.wheelset_position_m(ws);
   std::array<std::span<const mbs::RailMotion>, 2> motion;
   std::array<std::span<const mbs::RailPlacement>, 2> rails;
@@ -93,7 +132,7 @@ void VehicleSide::turnout_loads(int ws) {
 
 mbs::WheelsetContactForces VehicleSide::evaluate(int ws) const {
   if (turnout_) return evaluate_on_turnout(ws);
-  const mbs::WheelsetKinematics k = vehicle_.wheelset_kinematics(ws);
+  const mbs::WheelsetKinematics k = contact_kinematics(ws);
   // A diverged vehicle stops the run here, before the contact search sees the state.
   if (const std::string bad = mbs::non_finite_field(k); !bad.empty())
     throw std::runtime_error(fmt::format(
@@ -320,21 +359,30 @@ std::span<const ContactLoad> VehicleSide::contact() {
   return loads_;
 }
 
-void VehicleSide::set_rail_states(std::span<const RailState> states) {
+void VehicleSide::set_rail_states(std::span<const RailState> states, double dt_s) {
+  const double toward = relaxation_weight(dt_s);
   if (turnout_) {
     // One state per load of the last contact(), in its order (TrackSide::step).
     if (states.size() != loads_.size())
       throw std::runtime_error(fmt::format("vehicle: {} rail states received for {} loads",
                                            states.size(), loads_.size()));
-    states_.assign(states.begin(), states.end());
     for (std::size_t i = 0; i < states.size(); ++i) {
       const RailState& s = states[i];
       if (s.wheel != loads_[i].wheel || s.rail != loads_[i].rail)
         throw std::runtime_error(fmt::format(
             "vehicle: rail state {} is for wheel {} on rail {}, the load was wheel {} on rail {}",
             i, s.wheel, s.rail, loads_[i].wheel, loads_[i].rail));
-      motion_by_rail_[s.wheel][s.rail] = to_rail_motion(s);
     }
+    for (const RailState& s : states) {
+      // A rail under the wheel at the last step relaxes from what the wheel saw there; one that
+      // has just come near it starts from the track's velocity.
+      mbs::RailMotion& seen = motion_by_rail_[s.wheel][s.rail];
+      const bool was_near = toward < 1 && std::any_of(states_.begin(), states_.end(), [&](const RailState& p) {
+        return p.wheel == s.wheel && p.rail == s.rail;
+      });
+      seen = relaxed_rail_motion(s, seen, was_near ? toward : 1.0);
+    }
+    states_.assign(states.begin(), states.end());
     return;
   }
   if (states.size() != states_.size())
@@ -348,11 +396,29 @@ void VehicleSide::set_rail_states(std::span<const RailState> states) {
                                            s.wheel, s.rail));
     const int i = first_[s.wheel] + s.rail;
     states_[i] = s;
-    motion_[i] = to_rail_motion(s);
+    motion_[i] = relaxed_rail_motion(s, motion_[i], toward);
   }
 }
 
-void VehicleSide::advance(double dt_s) { vehicle_.advance(dt_s); }
+void VehicleSide::advance(double dt_s) {
+  // The relaxation starts with the first step, from the velocities of the start state (before
+  // it, the rest state is found on the vehicle's own).
+  if (settings_.creep_relaxation_length_m > 0 && !relaxing_) {
+    for (int ws = 0; ws < mbs::kWheelsetCount; ++ws)
+      relaxed_velocity_[ws] = velocities(vehicle_.wheelset_kinematics(ws));
+    relaxing_ = true;
+  }
+  vehicle_.advance(dt_s);
+  // The wheelsets' relaxed velocities at the new time, with the rails' of set_rail_states().
+  if (relaxing_) {
+    const double toward = relaxation_weight(dt_s);
+    for (int ws = 0; ws < mbs::kWheelsetCount; ++ws) {
+      const auto now = velocities(vehicle_.wheelset_kinematics(ws));
+      for (std::size_t i = 0; i < now.size(); ++i)
+        relaxed_velocity_[ws][i] += toward * (now[i] - relaxed_velocity_[ws][i]);
+    }
+  }
+}
 
 namespace {
 const std::string kRigidRail = "rigid";

@@ -25,6 +25,11 @@ struct VehicleSideSettings {
   double speed_mps = 0;
   double start_position_m = 0;  // route position of the leading wheelset at t = 0
   double rail_top_above_axis_m = kRailTopAboveBeamAxis_m;
+  // Creep relaxation length l (docs/PHYSICS.md 4, "Creep relaxation"): the creepages see the
+  // wheel's and the rail's velocities through one first-order lag of time constant l / V, so the
+  // creep force follows its steady-rolling value as a patch does after rolling about l.
+  // 0: the steady-rolling creep law at every instant.
+  double creep_relaxation_length_m = 0;
 };
 
 // One wheel on one rail it touches at this step (contacts.csv, report.json's peaks per rail).
@@ -68,7 +73,9 @@ class VehicleSide {
   std::span<const ContactLoad> contact();
   // Step 4 -> 5: the rail states under the wheels, one per load of contact() in its order
   // (per wheel, wheel = wheelset*2 + side, one per rail of the wheel's side).
-  void set_rail_states(std::span<const RailState> states);
+  // dt_s: the time since the states last given (the coupling step), for the creep relaxation;
+  // 0 takes the rail's velocities as given.
+  void set_rail_states(std::span<const RailState> states, double dt_s = 0);
   void advance(double dt_s);
 
   double time_s() const { return vehicle_.time_s(); }
@@ -84,6 +91,7 @@ class VehicleSide {
   double static_wheel_load_N() const;
   double wheelset_z_static_m() const { return z_contact_m_; }
   double start_position_m() const { return settings_.start_position_m; }
+  double creep_relaxation_length_m() const { return settings_.creep_relaxation_length_m; }
   const TurnoutRoute* turnout() const { return turnout_.get(); }
 
   // Of the last contact(): every wheel on every rail that carries load, and a wheel's totals.
@@ -103,6 +111,11 @@ class VehicleSide {
   // Every wheelset lowered (and on a turnout rolled) until it carries 2·W on the rails as they
   // are; the bogies and car body on their mean height.
   void settle_wheelsets();
+  // The wheelset's kinematics for its contact: positions as the vehicle has them, velocities
+  // relaxed (relaxed_velocity_) once the run steps with creep_relaxation_length_m > 0.
+  mbs::WheelsetKinematics contact_kinematics(int wheelset) const;
+  // The weight 1 − exp(−V·Δt/l) by which relaxed velocities move towards the present ones.
+  double relaxation_weight(double dt_s) const;
 
   mbs::Vehicle vehicle_;
   mbs::WheelsetContactModel contact_;
@@ -114,6 +127,9 @@ class VehicleSide {
   std::array<int, 2 * mbs::kWheelsetCount + 1> first_{};
   std::vector<mbs::WheelsetContactForces> forces_;  // per wheelset
   double z_contact_m_ = 0;
+  // Per wheelset, the relaxed vy, vz, roll rate, yaw rate and spin the contact sees.
+  std::array<std::array<double, 5>, mbs::kWheelsetCount> relaxed_velocity_{};
+  bool relaxing_ = false;  // from the first advance() on
   std::array<std::vector<std::string>, 2> rail_names_{{{"left"}, {"right"}}};
 
   // Turnout: per wheel the rails near it at the last contact() and the last known motion of

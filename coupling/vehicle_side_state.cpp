@@ -45,6 +45,10 @@ void VehicleSide::write_state(state_io::StateWriter& out) const {
   out.put("side.motion", flat(motion_));
   for (std::size_t w = 0; w < motion_by_rail_.size(); ++w)
     out.put("side.motion_by_rail." + std::to_string(w), flat(motion_by_rail_[w]));
+  // The creep relaxation's state: whether it runs, then each wheelset's relaxed velocities.
+  std::vector<double> relaxed{relaxing_ ? 1.0 : 0.0};
+  for (const auto& v : relaxed_velocity_) relaxed.insert(relaxed.end(), v.begin(), v.end());
+  out.put("side.relaxed_wheelset_velocities", relaxed);
 }
 
 void VehicleSide::read_state(state_io::StateReader& in) {
@@ -67,6 +71,16 @@ void VehicleSide::read_state(state_io::StateReader& in) {
   unflat(in, "side.motion", motion_, !turnout_);
   for (std::size_t w = 0; w < motion_by_rail_.size(); ++w)
     unflat(in, "side.motion_by_rail." + std::to_string(w), motion_by_rail_[w], true);
+  std::vector<double> relaxed;
+  in.get("side.relaxed_wheelset_velocities", relaxed);
+  const std::size_t per = relaxed_velocity_[0].size();
+  if (relaxed.size() != 1 + per * relaxed_velocity_.size() || (relaxed[0] != 0 && relaxed[0] != 1))
+    in.fail("side.relaxed_wheelset_velocities",
+            std::to_string(relaxed.size()) + " values (expected a flag 0 or 1 and " +
+                std::to_string(per) + " velocities per wheelset)");
+  relaxing_ = relaxed[0] == 1;
+  for (std::size_t ws = 0; ws < relaxed_velocity_.size(); ++ws)
+    for (std::size_t i = 0; i < per; ++i) relaxed_velocity_[ws][i] = relaxed[1 + per * ws + i];
 }
 
 }  // namespace vti::coupling

@@ -151,6 +151,7 @@ nlohmann::json base_report(const Scenario& s, const CoupledSettings& c, const Ve
                   {"total_mass_kg", v.vehicle().total_mass_kg()},
                   {"static_wheel_load_N", v.static_wheel_load_N()},
                   {"static_wheelset_z_on_rigid_rails_m", v.wheelset_z_static_m()}};
+  r["contact"] = {{"creep_relaxation_length_m", v.creep_relaxation_length_m()}};
   return r;
 }
 

@@ -56,6 +56,10 @@ coupling::VehicleSide make_vehicle_side(const Scenario& sc) {
   // The same keys and defaults as the rigid-track run (runs/rigid_track_run.cpp).
   s.speed_mps = sc.non_negative("speed_kmh", 100.0) / 3.6;
   s.start_position_m = sc.number("vehicle.start_position_m", 30.0);
+  s.creep_relaxation_length_m = sc.non_negative("contact.creep_relaxation_length_m", 0.005);
+  if (s.creep_relaxation_length_m > 0.1)
+    sc.fail("contact.creep_relaxation_length_m",
+            "a length in m of the order of a contact patch (0 .. 0.1; 0: no relaxation)");
   mbs::WheelsetContactSetup contact = contact_setup_from_scenario(sc, params);
   if (is_turnout(sc)) {
     // Every turnout rail canted as the contact's plain rails (contact.rail_inclination).
