@@ -17,6 +17,9 @@ mbs::WheelsetContactSetup contact_setup_from_scenario(const Scenario& s,
                      : tangential == "fastsim_3flex" ? mbs::TangentialMethod::fastsim_3flex
                      : tangential == "strip_theory"  ? mbs::TangentialMethod::strip_theory
                                                      : mbs::TangentialMethod::fastsim_strip;
+  setup.resolution = s.choice("contact.resolution", {"standard", "fine"}, "standard") == "fine"
+                         ? mbs::ContactResolution::fine
+                         : mbs::ContactResolution::standard;
   setup.material.friction = s.non_negative("contact.friction", 0.3);
   if (setup.material.friction > 1.0) s.fail("contact.friction", "a coefficient between 0 and 1");
   double inclination = s.number("contact.rail_inclination", 0.025);

@@ -4,6 +4,7 @@
 //   contact:
 //     normal: semi_hertz | hertz            (default semi_hertz)
 //     tangential: fastsim_strip | fastsim_3flex | strip_theory | she   (default fastsim_3flex)
+//     resolution: standard | fine           (strips per patch, docs/PHYSICS.md §4; default standard)
 //     friction: 0.3                         (coefficient, default 0.3)
 //     rail_inclination: 0.025               (rad, default 1:40 = 0.025)
 //     gauge_m: 1.435                        (track gauge, m, default 1.435)

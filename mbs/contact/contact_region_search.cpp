@@ -111,6 +111,32 @@ double block_bound(const WheelOnRail& m, const BlockBoundPose& p, std::size_t b)
   return g.origin_z_m + z_rail - z_lo + kRounding;
 }
 
+// The samples interpenetration() keeps from a to b (both included): a run of samples farther
+// than kFarGap_m from the rail by its two ends only.
+void kept_between(const WheelOnRail& map, const GapSample& a, const GapSample& b, std::vector<GapSample>& between) {
+  between.clear();
+  between.push_back(a);
+  GapSample pending, s;
+  bool have_pending = false;
+  for (std::size_t i = a.wheel_index + 1; i < static_cast<std::size_t>(b.wheel_index); ++i) {
+    if (!map.sample(i, s)) continue;
+    if (s.d_m < -kFarGap_m) {
+      if (between.back().d_m >= -kFarGap_m) {
+        between.push_back(s);
+        have_pending = false;
+      } else {
+        pending = s;
+        have_pending = true;
+      }
+      continue;
+    }
+    if (have_pending) between.push_back(pending), have_pending = false;
+    between.push_back(s);
+  }
+  if (have_pending) between.push_back(pending);
+  between.push_back(b);
+}
+
 }  // namespace
 
 void find_contact_regions_reference(const WheelSamples& wheel, const RailGrid& rail, const SidePose& pose,
@@ -201,29 +227,6 @@ void find_contact_regions(const WheelSamples& wheel, const RailGrid& rail, const
   // along the rail is at least the lateral distance of the two runs' facing ends: wider than
   // the merge gap (with rounding), the rule cannot merge and they are not needed.
   thread_local std::vector<GapSample> between;
-  auto kept_between = [&](const GapSample& a, const GapSample& b) {
-    between.clear();
-    between.push_back(a);
-    GapSample pending, s;
-    bool have_pending = false;
-    for (std::size_t i = a.wheel_index + 1; i < static_cast<std::size_t>(b.wheel_index); ++i) {
-      if (!map.sample(i, s)) continue;
-      if (s.d_m < -kFarGap_m) {  // as interpenetration(): a run of far samples by its two ends
-        if (between.back().d_m >= -kFarGap_m) {
-          between.push_back(s);
-          have_pending = false;
-        } else {
-          pending = s;
-          have_pending = true;
-        }
-        continue;
-      }
-      if (have_pending) between.push_back(pending), have_pending = false;
-      between.push_back(s);
-    }
-    if (have_pending) between.push_back(pending);
-    between.push_back(b);
-  };
   const std::span<const GapSample> all(run_samples);
   for (std::size_t r = 0; r < runs.size();) {
     const std::size_t at = out.samples.size();
@@ -236,10 +239,154 @@ void find_contact_regions(const WheelSamples& wheel, const RailGrid& rail, const
       const GapSample &a = run_samples[runs[n - 1].last - 1], &b = run_samples[runs[n].first];
       if (!(std::abs(b.eta_m - a.eta_m) < merge_gap_m * (1 + 1e-9) + 1e-12)) break;
       const double next_depth = depth_of(all.subspan(runs[n].first, runs[n].last - runs[n].first));
-      kept_between(a, b);
+      kept_between(map, a, b, between);
       if (!gap_closes(between, depth, next_depth, merge_gap_m)) break;
       out.samples.insert(out.samples.end(), between.begin() + 1, between.end() - 1);
       out.samples.insert(out.samples.end(), all.begin() + runs[n].first, all.begin() + runs[n].last);
+      depth = std::max(depth, next_depth);
+    }
+    const std::size_t j1 = out.samples.size();
+    if (runs[n - 1].has_after) out.samples.push_back(runs[n - 1].after);
+    out.regions.push_back({at, j0, j1, out.samples.size()});
+    r = n;
+  }
+}
+
+void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& rail, const SidePose& pose,
+                                    double merge_gap_m, int strips_per_patch, ContactRegions& out) {
+  if (rail.search_rotation_rad != 0 || wheel.block_h_min_m.empty() || rail.shape->block_max_z_m.empty() ||
+      wheel.e_m.size() < 2 || strips_per_patch < 1)
+    return find_contact_regions(wheel, rail, pose, merge_gap_m, out);
+  out.samples.clear();
+  out.regions.clear();
+  out.deepest_m = std::numeric_limits<double>::quiet_NaN();
+  const WheelOnRail map(wheel, rail, pose);
+  const BlockBoundPose bound_pose(map);
+  const double spacing = wheel.e_m[1] - wheel.e_m[0];
+  const auto stride = static_cast<std::size_t>(std::clamp(std::lround(kCoarseStep_m / spacing), 1L, 16L));
+
+  // 1. Coarse samples at every stride-th wheel sample (fixed to the wheel), blocks the bound
+  //    clears skipped: absent samples (cleared, beside the rail) break the adjacency.
+  thread_local std::vector<GapSample> coarse;
+  coarse.clear();
+  std::size_t block = std::numeric_limits<std::size_t>::max();
+  bool block_clear = false;
+  GapSample q;
+  for (std::size_t j = (map.j_begin + stride - 1) / stride * stride; j < map.j_end; j += stride) {
+    if (j / WheelSamples::kBlock != block) {
+      block = j / WheelSamples::kBlock;
+      block_clear = block_bound(map, bound_pose, block) <= 0;
+    }
+    if (block_clear || !map.sample(j, q)) continue;
+    if (std::isnan(q.d_m)) return find_contact_regions_reference(wheel, rail, pose, merge_gap_m, out);
+    coarse.push_back(q);
+  }
+
+  // 2. Runs of positive d with their exact ends on the fine samples: from a sample in contact,
+  //    walked sample by sample to the first one out of contact on either side (its neighbour).
+  struct Run {
+    std::size_t j0 = 0, j1 = 0;  // wheel samples [j0, j1) in contact
+    bool has_before = false, has_after = false;
+    GapSample before, after, first, last;
+  };
+  thread_local std::vector<Run> runs;
+  runs.clear();
+  auto walk = [&](const GapSample& inside) {
+    Run r;
+    r.first = r.last = inside;
+    std::size_t j = inside.wheel_index;
+    for (GapSample s; j > map.j_begin && map.sample(j - 1, s);) {
+      if (!(s.d_m > 0)) {
+        r.before = s, r.has_before = true;
+        break;
+      }
+      r.first = s;
+      --j;
+    }
+    r.j0 = j;
+    j = inside.wheel_index + 1;
+    for (GapSample s; j < map.j_end && map.sample(j, s); ++j) {
+      if (!(s.d_m > 0)) {
+        r.after = s, r.has_after = true;
+        break;
+      }
+      r.last = s;
+    }
+    r.j1 = j;
+    return r;
+  };
+  auto adjacent = [&](std::size_t i, std::size_t k) {
+    return std::max(coarse[i].wheel_index, coarse[k].wheel_index) - std::min(coarse[i].wheel_index, coarse[k].wheel_index) ==
+           static_cast<int>(stride);
+  };
+  for (std::size_t i = 0; i < coarse.size(); ++i) {
+    const std::size_t j = coarse[i].wheel_index;
+    if (!runs.empty() && j < runs.back().j1) continue;  // inside the run found last
+    if (coarse[i].d_m > 0) {
+      runs.push_back(walk(coarse[i]));
+      continue;
+    }
+    // A region narrower than the coarse step can lie between two coarse samples out of contact:
+    // its peak is then next to a coarse local maximum of d, which lies less than kNarrowReach_m
+    // below zero (docs/PHYSICS.md §4, "Discretisation"). Those neighbourhoods are searched finely.
+    if (!(coarse[i].d_m > -kNarrowReach_m)) continue;
+    if (i > 0 && adjacent(i, i - 1) && coarse[i - 1].d_m > coarse[i].d_m) continue;
+    if (i + 1 < coarse.size() && adjacent(i, i + 1) && coarse[i + 1].d_m > coarse[i].d_m) continue;
+    const std::size_t lo = std::max<std::size_t>(map.j_begin, j + 1 > stride ? j + 1 - stride : 0);
+    const std::size_t hi = std::min(map.j_end, j + stride);
+    for (std::size_t f = lo; f < hi; ++f) {
+      if (f == j || (!runs.empty() && f < runs.back().j1)) continue;
+      if (map.sample(f, q) && q.d_m > 0) {
+        runs.push_back(walk(q));
+        f = runs.back().j1;
+      }
+    }
+  }
+
+  // 3. Each run resampled to about strips_per_patch samples (at least every fine sample of a
+  //    narrow one), its ends and its deepest fine sample kept; merged by the rule as the fine
+  //    search does, with every kept sample of the gap between.
+  thread_local std::vector<GapSample> between, resampled;
+  auto resample = [&](const Run& r) {
+    resampled.clear();
+    const std::size_t n = r.j1 - r.j0;
+    const std::size_t step = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(double(n) / strips_per_patch)));
+    resampled.push_back(r.first);
+    for (std::size_t j = r.j0 + step; j + 1 < r.j1; j += step)
+      if (map.sample(j, q)) resampled.push_back(q);
+    if (r.j1 - r.j0 > 1) resampled.push_back(r.last);
+    // The deepest sample: from the deepest resampled one uphill over the fine samples.
+    std::size_t m = 0;
+    for (std::size_t i = 1; i < resampled.size(); ++i)
+      if (resampled[i].d_m > resampled[m].d_m) m = i;
+    GapSample best = resampled[m];
+    for (const int dir : {-1, 1}) {
+      for (std::size_t j = best.wheel_index + dir; j >= r.j0 && j < r.j1 && map.sample(j, q) && q.d_m > best.d_m;
+           j += dir)
+        best = q;
+    }
+    if (best.wheel_index != resampled[m].wheel_index) {
+      auto at = std::lower_bound(resampled.begin(), resampled.end(), best.wheel_index,
+                                 [](const GapSample& a, int w) { return a.wheel_index < w; });
+      if (at == resampled.end() || at->wheel_index != best.wheel_index) resampled.insert(at, best);
+    }
+    return best.d_m;
+  };
+  for (std::size_t r = 0; r < runs.size();) {
+    const std::size_t at = out.samples.size();
+    if (runs[r].has_before) out.samples.push_back(runs[r].before);
+    const std::size_t j0 = out.samples.size();
+    double depth = resample(runs[r]);
+    out.samples.insert(out.samples.end(), resampled.begin(), resampled.end());
+    std::size_t n = r + 1;
+    for (; n < runs.size(); ++n) {
+      const GapSample &a = runs[n - 1].last, &b = runs[n].first;
+      if (!(std::abs(b.eta_m - a.eta_m) < merge_gap_m * (1 + 1e-9) + 1e-12)) break;
+      const double next_depth = resample(runs[n]);
+      kept_between(map, a, b, between);
+      if (!gap_closes(between, depth, next_depth, merge_gap_m)) break;
+      out.samples.insert(out.samples.end(), between.begin() + 1, between.end() - 1);
+      out.samples.insert(out.samples.end(), resampled.begin(), resampled.end());
       depth = std::max(depth, next_depth);
     }
     const std::size_t j1 = out.samples.size();

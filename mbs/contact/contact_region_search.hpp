@@ -16,6 +16,18 @@
 //    neighbours of a region (evaluated one by one) and between two regions that might merge
 //    (re-evaluated, as interpenetration() keeps them, where the rule has to look at them).
 // Check rails (searched sideways over every sample) take the reference search.
+//
+// find_contact_regions_resampled (the standard resolution, docs/PHYSICS.md §4, "Discretisation"):
+// the same regions with their ends on the same fine samples, but each region's interior thinned
+// to about strips_per_patch samples, so a patch is cut into a number of strips set by its own
+// width, not by the grid. The search looks at every kCoarseStep_m of the wheel, walks sample by
+// sample from a coarse sample in contact to the region's two ends, and searches finely around a
+// coarse local maximum of d less than kNarrowReach_m below zero (a region narrower than the
+// coarse step between two coarse samples out of contact). Kept per region: its first and last
+// sample in contact, every step-th one between, and its deepest sample (found uphill from the
+// deepest of those), so the region's ends, zero crossings and depth are the fine search's. Not
+// seen: a dip out of contact narrower than the coarse step inside a region (the fine search
+// would merge it by the rule unless deeper than the region).
 #include <cstddef>
 #include <vector>
 
@@ -40,5 +52,13 @@ void find_contact_regions_reference(const WheelSamples& wheel, const RailGrid& r
                                     double merge_gap_m, ContactRegions& out);
 void find_contact_regions(const WheelSamples& wheel, const RailGrid& rail, const SidePose& pose,
                           double merge_gap_m, ContactRegions& out);
+
+// 0.8 mm between coarse samples; 1 mm: how far below zero a coarse local maximum of d can lie
+// with a region between it and its coarse neighbours. d'' is at most ~2400 1/m (S1002's flange
+// root against 60E1's gauge corner, curvatures ~70 1/m each, on a 70° flank: times
+// (1 + tan²70°)^3/2), so d rises at most 0.2 mm above a coarse sample within 0.4 mm of it.
+constexpr double kCoarseStep_m = 0.8e-3, kNarrowReach_m = 1e-3;
+void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& rail, const SidePose& pose,
+                                    double merge_gap_m, int strips_per_patch, ContactRegions& out);
 
 }  // namespace vti::mbs

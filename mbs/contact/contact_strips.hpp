@@ -20,6 +20,8 @@ struct PatchStrips {
   double normal_force_N = 0;
   // Equivalent ellipse for the creep coefficients and FastSim flexibilities.
   double a_m = 0, b_m = 0;
+  // Lateral extent of the loaded strips (semi-Hertz: where h > 0), the patch's 2b.
+  double loaded_width_m = 0;
 };
 
 }  // namespace vti::mbs

@@ -35,7 +35,14 @@ struct InterpenetrationSample {
 PatchStrips semi_hertz_patch(std::span<const InterpenetrationSample> samples, double s_start_m,
                              double s_end_m, double E_star_Pa, double* centre_s_m = nullptr);
 // The same into `out` (its strips replaced), reusing its buffer: the per-step contact allocates none.
+// interpolated_edges (the standard resolution's few strips, docs/PHYSICS.md §4, "Discretisation"):
+// a strip next to an unloaded sample (h <= 0) ends where h crosses zero between the two (linear),
+// and carries the load of that end piece by the trapezoid rule, half its width at its sample's h
+// (the strip's load (π/2) a p0 = (π/2) E* κ h is linear in h); else each strip reaches half-way
+// to its neighbours, which on a coarse cut puts up to half a strip too much or too little at
+// each edge.
 void semi_hertz_patch(std::span<const InterpenetrationSample> samples, double s_start_m, double s_end_m,
-                      double E_star_Pa, PatchStrips& out, double* centre_s_m = nullptr);
+                      double E_star_Pa, PatchStrips& out, double* centre_s_m = nullptr,
+                      bool interpolated_edges = false);
 
 }  // namespace vti::mbs

@@ -127,6 +127,13 @@ enum class TangentialMethod { fastsim_strip, fastsim_3flex, strip_theory, she, e
 // highest point outwards, is used.
 enum class RailFace { running, check };
 
+// How finely each patch is cut (docs/PHYSICS.md §4, "Discretisation"). fine: every sample of the
+// grid_step_m grid in contact is a strip (merged to at most 40 for FastSim, 20 cells per strip);
+// standard: about strips_per_patch strips across each patch whatever its width, fastsim_cells
+// cells per strip (a 22 mm tread patch and a 3 mm flange patch alike). The exact methods always
+// take the fine samples.
+enum class ContactResolution { standard, fine };
+
 struct RailPlacement {
   Profile profile;
   double cant_rad = 0;
@@ -155,6 +162,9 @@ struct WheelsetContactSetup {
   // limit for any mix of creepages and spin (docs/PHYSICS.md §4).
   TangentialMethod tangential = TangentialMethod::fastsim_3flex;
   double grid_step_m = 1e-4;      // lateral sampling of both profiles for the contact search
+  ContactResolution resolution = ContactResolution::standard;
+  int strips_per_patch = 24;      // standard: strips across each patch
+  int fastsim_cells = 12;         // standard: FastSim cells along each strip
   // Two regions of interpenetration on the same rail are one patch when the gap between them is
   // narrower than this along the rail surface and shallower than the shallower region's depth
   // (docs/PHYSICS.md §4, "Several patches"); 0 keeps every region apart.

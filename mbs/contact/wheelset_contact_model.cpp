@@ -13,6 +13,7 @@
 #include "mbs/contact/creepage_kinematics.hpp"
 #include "mbs/contact/exact_patch.hpp"
 #include "mbs/contact/hertz.hpp"
+#include "mbs/contact/patch_resampling.hpp"
 #include "mbs/contact/semi_hertz.hpp"
 #include "mbs/contact/tangential_contact.hpp"
 #include "mbs/contact/wheelset_kinematics_check.hpp"
@@ -89,6 +90,11 @@ WheelsetContactModel::WheelsetContactModel(WheelsetContactSetup setup) : impl_(s
                                 "solves on the normal one's grid)");
   if (setup.normal == NormalMethod::exact && !(setup.exact_elements >= 4 && setup.exact_elements <= 64))
     throw std::invalid_argument("contact: exact_elements must lie in [4, 64], got " + std::to_string(setup.exact_elements));
+  if (setup.resolution == ContactResolution::standard &&
+      !(setup.strips_per_patch >= 4 && setup.strips_per_patch <= 200 && setup.fastsim_cells >= 4 &&
+        setup.fastsim_cells <= 64))
+    throw std::invalid_argument("contact: strips_per_patch must lie in [4, 200] and fastsim_cells in [4, 64], got " +
+                                std::to_string(setup.strips_per_patch) + " and " + std::to_string(setup.fastsim_cells));
   if (setup.wheel_profile.points().empty()) throw std::invalid_argument("contact: no wheel profile");
   I.setup = std::move(setup);
   I.E_star = contact_modulus_Pa(I.setup.material);
@@ -210,6 +216,8 @@ WheelsetContactModel::Impl::SideResult WheelsetContactModel::Impl::evaluate_side
     if (first_touch && !sideways) {
       find_contact_regions_reference(surface, grids[r], pose, setup.patch_merge_gap_m, regions);
       out.max_vertical_penetration = std::max(out.max_vertical_penetration, regions.deepest_m);
+    } else if (setup.resolution == ContactResolution::standard && setup.normal != NormalMethod::exact) {
+      find_contact_regions_resampled(surface, grids[r], pose, setup.patch_merge_gap_m, setup.strips_per_patch, regions);
     } else {
       find_contact_regions(surface, grids[r], pose, setup.patch_merge_gap_m, regions);
     }
@@ -241,31 +249,50 @@ void WheelsetContactModel::Impl::patch(Side side, int rail_index, const RailGrid
   const double sg = sign_of(side);
   thread_local std::vector<InterpenetrationSample> smp;
   smp.clear();
-  complete_region(grid, gap, j0, j1);
+  const bool standard = setup.resolution == ContactResolution::standard && setup.normal != NormalMethod::exact;
   // Meusnier: the rolling-direction curvature is cos γ / (2 r) with γ the normal's angle from the
   // wheel's radius (vertical); in a check rail's turned frame γ = γ_grid - search rotation. It is
   // floored at cos 89°: a normal along the axle (flat back face on a vertical rail face) would be
   // a line contact along the whole chord, which the patch methods cannot take.
   const double c_turn = std::cos(grid.search_rotation_rad), s_turn = std::sin(grid.search_rotation_rad);
   constexpr double kCosMin = 0.0174524064372835;  // cos 89°
-  for (std::size_t j = j0; j < j1; ++j) {
-    const auto& g = gap[j];
-    const double cg = g.cos_gamma;
-    const double radius = -wheel.h_m[g.wheel_index];
-    const double c_vertical = std::max(kCosMin, std::abs(cg * c_turn + g.sin_gamma * s_turn));
-    smp.push_back({g.s_m, g.d_m * cg, c_vertical / (2 * radius)});  // normal interpenetration, Meusnier
-  }
-  // Region ends where d crosses zero, from the neighbouring samples when there are any.
-  // The neighbour outside lies one sample step away along the surface (arc length not
-  // computed for it): measure it with the inside sample's slope.
-  auto crossing = [&](std::size_t in, std::size_t outside) {
-    const double a = gap[in].d_m, b = gap[outside].d_m;
-    const double step = std::abs(gap[outside].eta_m - gap[in].eta_m) / gap[in].cos_gamma;
-    return gap[in].s_m + (outside > in ? 1.0 : -1.0) * step * a / (a - b);
+  auto rolling_curvature = [&](const GapSample& g) {
+    const double c_vertical = std::max(kCosMin, std::abs(g.cos_gamma * c_turn + g.sin_gamma * s_turn));
+    return c_vertical / (2 * -wheel.h_m[g.wheel_index]);
   };
   const double half_step = 0.5 * setup.grid_step_m;
-  const double s_start = j0 > 0 ? crossing(j0, j0 - 1) : gap[j0].s_m - half_step;
-  const double s_end = j1 < gap.size() ? crossing(j1 - 1, j1) : gap[j1 - 1].s_m + half_step;
+  double s_start = 0, s_end = 0;
+  // Standard resolution: the region with its neighbours cut into strips_per_patch equal strips
+  // (patch_resampling.hpp); fine: every sample a strip.
+  thread_local ResampledPatch cut;
+  if (standard) {
+    complete_region(grid, gap, 0, gap.size());
+    thread_local std::vector<PatchSample> points;
+    points.clear();
+    for (const auto& g : gap) points.push_back({g.s_m, g.d_m * g.cos_gamma, rolling_curvature(g), g.cos_gamma, g.sin_gamma});
+    resample_patch(points, j0, j1, half_step, setup.strips_per_patch, cut);
+    smp.assign(cut.samples.begin(), cut.samples.end());
+    s_start = cut.s_start_m, s_end = cut.s_end_m;
+  } else {
+    complete_region(grid, gap, j0, j1);
+    for (std::size_t j = j0; j < j1; ++j) {
+      const auto& g = gap[j];
+      smp.push_back({g.s_m, g.d_m * g.cos_gamma, rolling_curvature(g)});  // normal interpenetration, Meusnier
+    }
+    // Region ends where d crosses zero, from the neighbouring samples when there are any.
+    // The neighbour outside lies one sample step away along the surface (arc length not
+    // computed for it): measure it with the inside sample's slope.
+    auto crossing = [&](std::size_t in, std::size_t outside) {
+      const double a = gap[in].d_m, b = gap[outside].d_m;
+      const double step = std::abs(gap[outside].eta_m - gap[in].eta_m) / gap[in].cos_gamma;
+      return gap[in].s_m + (outside > in ? 1.0 : -1.0) * step * a / (a - b);
+    };
+    s_start = j0 > 0 ? crossing(j0, j0 - 1) : gap[j0].s_m - half_step;
+    s_end = j1 < gap.size() ? crossing(j1 - 1, j1) : gap[j1 - 1].s_m + half_step;
+  }
+  // The rail's normal at strip sample i.
+  auto sin_of = [&](std::size_t i) { return standard ? cut.sin_gamma[i] : gap[j0 + i].sin_gamma; };
+  auto cos_of = [&](std::size_t i) { return standard ? cut.cos_gamma[i] : gap[j0 + i].cos_gamma; };
 
   // The strips reuse their buffer from call to call (patch() is not re-entered on a thread).
   thread_local PatchStrips strips;
@@ -279,14 +306,14 @@ void WheelsetContactModel::Impl::patch(Side side, int rail_index, const RailGrid
   double gamma_c = 0;
   double p_max = 0, a_max = 0;
   if (setup.normal == NormalMethod::semi_hertz) {
-    semi_hertz_patch(smp, s_start, s_end, E_star, strips, &centre_s);
+    semi_hertz_patch(smp, s_start, s_end, E_star, strips, &centre_s, standard);
     if (strips.strips.empty()) return;
     // Normal of the resultant: every strip pushes along its own local normal.
     double fy = 0, fz = 0;
     for (const auto& st : strips.strips) {
       const double f = 0.5 * M_PI * st.a_m * st.p0_Pa * st.width_m;
-      fy += f * gap[j0 + st.sample].sin_gamma;
-      fz += f * gap[j0 + st.sample].cos_gamma;
+      fy += f * sin_of(st.sample);
+      fz += f * cos_of(st.sample);
       p_max = std::max(p_max, st.p0_Pa);
       a_max = std::max(a_max, st.a_m);
     }
@@ -317,7 +344,7 @@ void WheelsetContactModel::Impl::patch(Side side, int rail_index, const RailGrid
     const auto h = hertz_from_approach(A, B, delta, E_star);
     strips = hertz_patch_strips(h);
     centre_s = smp[imax].s_m;
-    gamma_c = std::atan2(gap[j0 + imax].sin_gamma, gap[j0 + imax].cos_gamma);
+    gamma_c = std::atan2(sin_of(imax), cos_of(imax));
     p_max = h.p_max_Pa;
     a_max = h.a_m;
   }
@@ -353,9 +380,7 @@ void WheelsetContactModel::Impl::patch(Side side, int rail_index, const RailGrid
   if (setup.normal == NormalMethod::exact) {
     cp.semi_axis_b_m = exact.b_m;
   } else if (setup.normal == NormalMethod::semi_hertz) {
-    double width = 0;  // half the lateral extent of the loaded strips
-    for (const auto& st : strips.strips) width += st.width_m;
-    cp.semi_axis_b_m = 0.5 * width;
+    cp.semi_axis_b_m = 0.5 * strips.loaded_width_m;  // half the lateral extent of the loaded strips
   } else {
     cp.semi_axis_b_m = strips.b_m;
   }
@@ -391,6 +416,8 @@ void WheelsetContactModel::Impl::patch(Side side, int rail_index, const RailGrid
   cp.creep_y = cr.xi_y;
   cp.spin_1_per_m = cr.spin_1pm;
   TangentialForce tf;
+  // Standard resolution: the strips are already the patch's discretisation, none merged.
+  constexpr int kNoMerging = 1 << 20;
   if (normal_only) {
   } else if (setup.tangential == TangentialMethod::exact) {
     // The grid's lateral axis runs along s outwards; the solver wants it along t2 and centred
@@ -409,9 +436,11 @@ void WheelsetContactModel::Impl::patch(Side side, int rail_index, const RailGrid
     cp.slip_elements = ts.slip_elements;
     cp.element_area_m2 = eg.dx_m * eg.dy_m;
   } else if (setup.tangential == TangentialMethod::fastsim_strip) {
-    tf = fastsim_strip(strips, cr, setup.material);
+    tf = standard ? fastsim_strip(strips, cr, setup.material, setup.fastsim_cells, kNoMerging)
+                  : fastsim_strip(strips, cr, setup.material);
   } else if (setup.tangential == TangentialMethod::fastsim_3flex) {
-    tf = fastsim_three_flexibilities(strips, cr, setup.material);
+    tf = standard ? fastsim_three_flexibilities(strips, cr, setup.material, setup.fastsim_cells, kNoMerging)
+                  : fastsim_three_flexibilities(strips, cr, setup.material);
   } else if (setup.tangential == TangentialMethod::strip_theory) {
     tf = strip_theory(strips, cr, setup.material);
   } else {

@@ -44,15 +44,21 @@ double thread_cpu_seconds() {
 struct BenchArgs {
   std::string json_file;
   double seconds = 0.5;
+  std::string resolution = "standard";
 };
 
-WheelsetContactModel make_model(NormalMethod n, TangentialMethod t) {
+ContactResolution resolution_of(const std::string& r) {
+  return r == "fine" ? ContactResolution::fine : ContactResolution::standard;
+}
+
+WheelsetContactModel make_model(NormalMethod n, TangentialMethod t, ContactResolution resolution) {
   WheelsetContactSetup s;
   s.wheel_profile = s1002_wheel_profile();
   const Profile rail = rail_60e1_profile();
   for (auto& side : s.rails) side.push_back(RailPlacement::at_gauge(rail, std::atan(1.0 / 40), 1.435));
   s.normal = n;
   s.tangential = t;
+  s.resolution = resolution;
   return WheelsetContactModel(std::move(s));
 }
 
@@ -83,12 +89,13 @@ int run_bench(const BenchArgs& a) {
   nlohmann::json out;
   out["benchmark"] = "contact";
   out["what"] = "one wheel: contact search + normal + tangential problem, S1002 on 60E1 1:40, 50 kN, 0.1 mm grid";
+  out["resolution"] = a.resolution;
   out["cases"] = nlohmann::json::array();
   fmt::print("{:<11} {:<11} {:<18} {:>8} {:>12} {:>10} {:>10}\n", "normal", "tangential", "position", "patches",
              "evaluations", "us/wheel", "cpu us");
   double checksum = 0;
   for (const auto& c : cases) {
-    const auto model = make_model(c.n, c.t);
+    const auto model = make_model(c.n, c.t, resolution_of(a.resolution));
     for (const auto& p : positions) {
       const auto k = loaded_position(model, p.y, 50e3);
       const auto probe = model.evaluate(k, {});
@@ -127,7 +134,7 @@ int run_bench(const BenchArgs& a) {
   // rails constant (search and patches only).
   out["sc_cases"] = nlohmann::json::array();
   {
-    const auto model = make_model(NormalMethod::semi_hertz, TangentialMethod::fastsim_strip);
+    const auto model = make_model(NormalMethod::semi_hertz, TangentialMethod::fastsim_strip, resolution_of(a.resolution));
     const RailPlacement stock = model.setup().rails[0][0];
     std::vector<ProfileSlice> slices;
     for (int i = 0; i <= 10; ++i) {
@@ -325,6 +332,8 @@ const CommandRegistration reg{CommandSpec{
       auto a = std::make_shared<BenchArgs>();
       cmd.add_option("--json", a->json_file, "Write the figures as JSON to this file");
       cmd.add_option("--seconds", a->seconds, "Wall time spent per case")->capture_default_str();
+      cmd.add_option("--resolution", a->resolution, "Patch discretisation: standard or fine (docs/PHYSICS.md 4)")
+          ->check(CLI::IsMember({"standard", "fine"}))->capture_default_str();
       return [a] { return run_bench(*a); };
     }}};
 

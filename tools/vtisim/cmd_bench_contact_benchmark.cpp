@@ -34,6 +34,7 @@ struct BenchmarkArgs {
   std::string rail_profile = std::string(VTI_SOURCE_DIR) + "/tests/data/profiles/MBench_UIC60_v3.prr";
   std::vector<double> lateral_mm;  // empty: 0, 0.5, ..., 10
   int exact_elements = 24;
+  std::string resolution = "standard";
   double load_N = 10e3;
   double speed_mps = 2.0;
 };
@@ -61,6 +62,7 @@ int run_benchmark(const BenchmarkArgs& a) {
   const Profile rail = read_profile_file(a.rail_profile, ProfileRole::rail);
   for (auto& side : base.rails) side = {RailPlacement::at_gauge(rail, 0.0, 1.435)};
   base.exact_elements = a.exact_elements;
+  base.resolution = a.resolution == "fine" ? ContactResolution::fine : ContactResolution::standard;
   auto model_with = [&](NormalMethod n, TangentialMethod t) {
     WheelsetContactSetup s = base;
     s.normal = n;
@@ -85,6 +87,7 @@ int run_benchmark(const BenchmarkArgs& a) {
   out["load_per_wheel_N"] = a.load_N;
   out["speed_mps"] = a.speed_mps;
   out["exact_elements"] = a.exact_elements;
+  out["resolution"] = a.resolution;
   out["cases"] = nlohmann::json::array();
   fmt::print("{:>5} {:>5} {:<5} {:>3} {:>8} {:>8}", "y mm", "yaw", "wheel", "np", "Fx ex", "Fy ex");
   for (const auto& m : kFastMethods) fmt::print(" {:>18}", m.name);
@@ -161,6 +164,8 @@ const CommandRegistration reg{CommandSpec{
           ->capture_default_str();
       cmd.add_option("--lateral-mm", a->lateral_mm,
                      "Lateral shifts of the wheelset, mm (yaw 2.4 mrad per mm); default 0, 0.5, ..., 10");
+      cmd.add_option("--resolution", a->resolution, "Fast methods' patch discretisation: standard or fine (docs/PHYSICS.md 4)")
+          ->check(CLI::IsMember({"standard", "fine"}))->capture_default_str();
       cmd.add_option("--exact-elements", a->exact_elements, "Exact solver: elements per direction of each patch")
           ->capture_default_str();
       cmd.add_option("--load-N", a->load_N, "Vertical load per wheel, N")->capture_default_str();

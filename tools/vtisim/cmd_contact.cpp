@@ -43,6 +43,9 @@ struct ContactArgs {
   bool pitch_rate_given = false;  // else speed / nominal radius
   double friction = 0.3, shear_modulus_pa = 82e9, poisson = 0.28;
   int exact_elements = 24;
+  std::string resolution = "standard";
+  int strips_per_patch = 24, fastsim_cells = 12;
+  double grid_step_mm = 0.1;
   bool json = false;
   std::string normal = "semi-hertz", tangential = "fastsim_3flex";
 };
@@ -51,11 +54,15 @@ bool is_slices_file(const std::string& arg) {
   return std::filesystem::path(arg).extension() == ".slcs";
 }
 
+// Point spacing of the built-in profiles: the contact grid's (--grid-step-mm), so a finer grid
+// sees a finer profile, not the 0.1 mm polygon.
+double builtin_step_m = 1e-4;
+
 vti::mbs::Profile load_profile(const std::string& arg, const char* option, const char* builtin,
                                vti::mbs::Profile (*make)(double), vti::mbs::ProfileRole role) {
   std::string lower = arg;
   for (auto& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (lower == builtin) return make(1e-4);
+  if (lower == builtin) return make(builtin_step_m);
   if (!std::filesystem::exists(arg))
     throw std::invalid_argument(std::string(option) + " '" + arg + "': neither the built-in profile '" +
                                 builtin + "' nor an existing profile file");
@@ -151,7 +158,11 @@ int run_contact(const ContactArgs& a) {
   }
   if (!a.s_mm.empty() && std::none_of(a.rail_profiles.begin(), a.rail_profiles.end(), is_slices_file))
     throw std::invalid_argument("--s-mm is the position along a .slcs rail profile, and no --rail-profile is one");
+  if (!(a.grid_step_mm >= 0.005 && a.grid_step_mm <= 1))
+    throw std::invalid_argument(fmt::format("--grid-step-mm {}: expected 0.005 ... 1 mm", a.grid_step_mm));
+  builtin_step_m = 1e-3 * a.grid_step_mm;
   WheelsetContactSetup s;
+  s.grid_step_m = 1e-3 * a.grid_step_mm;
   s.wheel_profile = load_profile(a.wheel_profile, "--wheel-profile", "s1002", &s1002_wheel_profile,
                                  ProfileRole::wheel);
   s.nominal_radius_m = a.wheel_radius_mm * 1e-3;
@@ -191,6 +202,9 @@ int run_contact(const ContactArgs& a) {
   if (!(a.exact_elements >= 4 && a.exact_elements <= 64))
     throw std::invalid_argument("--exact-elements must lie in [4, 64], got " + std::to_string(a.exact_elements));
   s.exact_elements = a.exact_elements;
+  s.resolution = a.resolution == "fine" ? ContactResolution::fine : ContactResolution::standard;
+  s.strips_per_patch = a.strips_per_patch;
+  s.fastsim_cells = a.fastsim_cells;
   const WheelsetContactModel model(std::move(s));
 
   WheelsetKinematics k;
@@ -350,6 +364,18 @@ const CommandRegistration reg{CommandSpec{
                      "compliances), she (Shen-Hedrick-Elkins) or exact (Kalker's steady rolling on the exact normal "
                      "problem's grid; --json adds the adhesion/slip split)")
           ->check(CLI::IsMember({"fastsim", "fastsim_3flex", "strip_theory", "she", "exact"}))->capture_default_str();
+      cmd.add_option("--resolution", a->resolution,
+                     "Discretisation of each patch: standard (about 24 strips across every patch, 12 FastSim cells "
+                     "each) or fine (every 0.1 mm sample a strip, 20 cells); docs/PHYSICS.md 4")
+          ->check(CLI::IsMember({"standard", "fine"}))->capture_default_str();
+      cmd.add_option("--grid-step-mm", a->grid_step_mm,
+                     "Lateral sampling of both profiles (and point spacing of the built-in ones), mm; a finer one "
+                     "with --resolution fine is the converged reference of the fast methods' discretisation")
+          ->capture_default_str();
+      cmd.add_option("--strips-per-patch", a->strips_per_patch, "Standard resolution: strips across each patch (4 ... 200)")
+          ->capture_default_str();
+      cmd.add_option("--fastsim-cells", a->fastsim_cells, "Standard resolution: FastSim cells along each strip (4 ... 64)")
+          ->capture_default_str();
       cmd.add_option("--exact-elements", a->exact_elements,
                      "Exact methods: elements per direction of each patch's potential contact area (cost grows as "
                      "the 6th power)")->capture_default_str();
