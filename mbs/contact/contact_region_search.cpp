@@ -261,23 +261,17 @@ void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& r
   out.regions.clear();
   out.deepest_m = std::numeric_limits<double>::quiet_NaN();
   const WheelOnRail map(wheel, rail, pose);
-  const BlockBoundPose bound_pose(map);
   const double spacing = wheel.e_m[1] - wheel.e_m[0];
   const auto stride = static_cast<std::size_t>(std::clamp(std::lround(kCoarseStep_m / spacing), 1L, 16L));
 
-  // 1. Coarse samples at every stride-th wheel sample (fixed to the wheel), blocks the bound
-  //    clears skipped: absent samples (cleared, beside the rail) break the adjacency.
+  // 1. Coarse samples at every stride-th wheel sample (fixed to the wheel); those beside the rail
+  //    break the adjacency. No block bound: at this stride a block holds two coarse samples, and
+  //    the bound costs more than they do.
   thread_local std::vector<GapSample> coarse;
   coarse.clear();
-  std::size_t block = std::numeric_limits<std::size_t>::max();
-  bool block_clear = false;
   GapSample q;
   for (std::size_t j = (map.j_begin + stride - 1) / stride * stride; j < map.j_end; j += stride) {
-    if (j / WheelSamples::kBlock != block) {
-      block = j / WheelSamples::kBlock;
-      block_clear = block_bound(map, bound_pose, block) <= 0;
-    }
-    if (block_clear || !map.sample(j, q)) continue;
+    if (!map.sample(j, q)) continue;
     if (std::isnan(q.d_m)) return find_contact_regions_reference(wheel, rail, pose, merge_gap_m, out);
     coarse.push_back(q);
   }
@@ -291,10 +285,11 @@ void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& r
   };
   thread_local std::vector<Run> runs;
   runs.clear();
-  auto walk = [&](const GapSample& inside) {
+  // From the first and the last coarse sample of a run in contact, sample by sample outwards.
+  auto walk = [&](const GapSample& first, const GapSample& last) {
     Run r;
-    r.first = r.last = inside;
-    std::size_t j = inside.wheel_index;
+    r.first = first, r.last = last;
+    std::size_t j = first.wheel_index;
     for (GapSample s; j > map.j_begin && map.sample(j - 1, s);) {
       if (!(s.d_m > 0)) {
         r.before = s, r.has_before = true;
@@ -304,7 +299,7 @@ void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& r
       --j;
     }
     r.j0 = j;
-    j = inside.wheel_index + 1;
+    j = last.wheel_index + 1;
     for (GapSample s; j < map.j_end && map.sample(j, s); ++j) {
       if (!(s.d_m > 0)) {
         r.after = s, r.has_after = true;
@@ -323,7 +318,9 @@ void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& r
     const std::size_t j = coarse[i].wheel_index;
     if (!runs.empty() && j < runs.back().j1) continue;  // inside the run found last
     if (coarse[i].d_m > 0) {
-      runs.push_back(walk(coarse[i]));
+      std::size_t e = i;
+      while (e + 1 < coarse.size() && adjacent(e, e + 1) && coarse[e + 1].d_m > 0) ++e;
+      runs.push_back(walk(coarse[i], coarse[e]));
       continue;
     }
     // A region narrower than the coarse step can lie between two coarse samples out of contact:
@@ -337,7 +334,7 @@ void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& r
     for (std::size_t f = lo; f < hi; ++f) {
       if (f == j || (!runs.empty() && f < runs.back().j1)) continue;
       if (map.sample(f, q) && q.d_m > 0) {
-        runs.push_back(walk(q));
+        runs.push_back(walk(q, q));
         f = runs.back().j1;
       }
     }

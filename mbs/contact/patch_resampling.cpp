@@ -70,7 +70,7 @@ void resample_patch(std::span<const PatchSample> p, std::size_t inside_begin, st
     const PatchSample& a = p[k];
     const PatchSample& b = p.size() > 1 ? p[k + 1] : p[k];
     const double cg = a.cos_gamma + t * (b.cos_gamma - a.cos_gamma), sg = a.sin_gamma + t * (b.sin_gamma - a.sin_gamma);
-    const double norm = 1 / std::hypot(cg, sg);
+    const double norm = 1 / std::sqrt(cg * cg + sg * sg);
     out.samples.push_back({s, d, a.A_1pm + t * (b.A_1pm - a.A_1pm)});
     out.cos_gamma.push_back(cg * norm);
     out.sin_gamma.push_back(sg * norm);

@@ -163,7 +163,7 @@ struct WheelsetContactSetup {
   TangentialMethod tangential = TangentialMethod::fastsim_3flex;
   double grid_step_m = 1e-4;      // lateral sampling of both profiles for the contact search
   ContactResolution resolution = ContactResolution::standard;
-  int strips_per_patch = 24;      // standard: strips across each patch
+  int strips_per_patch = 32;      // standard: strips across each patch (its interpenetration width)
   int fastsim_cells = 12;         // standard: FastSim cells along each strip
   // Two regions of interpenetration on the same rail are one patch when the gap between them is
   // narrower than this along the rail surface and shallower than the shallower region's depth

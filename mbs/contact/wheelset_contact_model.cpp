@@ -265,7 +265,10 @@ void WheelsetContactModel::Impl::patch(Side side, int rail_index, const RailGrid
   // Standard resolution: the region with its neighbours cut into strips_per_patch equal strips
   // (patch_resampling.hpp); fine: every sample a strip.
   thread_local ResampledPatch cut;
-  if (standard) {
+  // The semi-Hertzian strips are cut anew; Hertz needs only the deepest sample and the ends,
+  // which the standard search keeps as the fine one has them.
+  const bool cut_strips = standard && setup.normal == NormalMethod::semi_hertz;
+  if (cut_strips) {
     complete_region(grid, gap, 0, gap.size());
     thread_local std::vector<PatchSample> points;
     points.clear();
@@ -291,8 +294,8 @@ void WheelsetContactModel::Impl::patch(Side side, int rail_index, const RailGrid
     s_end = j1 < gap.size() ? crossing(j1 - 1, j1) : gap[j1 - 1].s_m + half_step;
   }
   // The rail's normal at strip sample i.
-  auto sin_of = [&](std::size_t i) { return standard ? cut.sin_gamma[i] : gap[j0 + i].sin_gamma; };
-  auto cos_of = [&](std::size_t i) { return standard ? cut.cos_gamma[i] : gap[j0 + i].cos_gamma; };
+  auto sin_of = [&](std::size_t i) { return cut_strips ? cut.sin_gamma[i] : gap[j0 + i].sin_gamma; };
+  auto cos_of = [&](std::size_t i) { return cut_strips ? cut.cos_gamma[i] : gap[j0 + i].cos_gamma; };
 
   // The strips reuse their buffer from call to call (patch() is not re-entered on a thread).
   thread_local PatchStrips strips;
@@ -355,13 +358,34 @@ void WheelsetContactModel::Impl::patch(Side side, int rail_index, const RailGrid
   std::size_t ic = j0;
   for (std::size_t j = j0; j < j1; ++j)
     if (std::abs(gap[j].s_m - centre_s) < std::abs(gap[ic].s_m - centre_s)) ic = j;
-  const auto& g = gap[ic];
+  GapSample centre_sample = gap[ic];
+  // The standard search keeps every n-th sample of a wide region: the grid's sample nearest the
+  // centre is taken from the wheel samples between the two kept ones around it.
+  if (cut_strips) {
+    std::size_t lo = ic, hi = ic;
+    if (gap[ic].s_m > centre_s && ic > 0) lo = ic - 1;
+    if (gap[ic].s_m < centre_s && ic + 1 < gap.size()) hi = ic + 1;
+    if (hi > lo && gap[hi].wheel_index - gap[lo].wheel_index > 1) {
+      const double t = (centre_s - gap[lo].s_m) / (gap[hi].s_m - gap[lo].s_m);
+      const auto jc = static_cast<std::size_t>(std::lround(gap[lo].wheel_index + t * (gap[hi].wheel_index - gap[lo].wheel_index)));
+      GapSample q;
+      if (WheelOnRail(wheel, grid, pose).sample(jc, q)) {
+        complete_region(grid, std::span(&q, 1), 0, 1);
+        centre_sample = q;
+      }
+    }
+  }
+  const auto& g = centre_sample;
   const double radius = -wheel.h_m[g.wheel_index];
 
   ContactPatch cp;
   cp.rail = rail_index;
   cp.contact_angle_rad = gamma_c;
   cp.penetration_m = smp[imax].d_m;
+  if (cut_strips) {  // the deepest sample of the grid (the search keeps it), as the fine cut reports
+    cp.penetration_m = 0;
+    for (std::size_t j = j0; j < j1; ++j) cp.penetration_m = std::max(cp.penetration_m, gap[j].d_m * gap[j].cos_gamma);
+  }
   cp.rolling_radius_m = radius;
   cp.y_wheel_m = wheel.y_profile_m[g.wheel_index];
   {  // rail profile coordinate: undo placement and cant of the rail at rest

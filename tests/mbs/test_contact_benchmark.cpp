@@ -25,8 +25,10 @@ namespace {
 const std::string kData = VTI_TEST_DATA_DIR;
 
 WheelsetContactModel benchmark_model(NormalMethod normal = NormalMethod::semi_hertz,
-                                     TangentialMethod tangential = TangentialMethod::fastsim_3flex) {
+                                     TangentialMethod tangential = TangentialMethod::fastsim_3flex,
+                                     ContactResolution resolution = ContactResolution::standard) {
   WheelsetContactSetup s;
+  s.resolution = resolution;
   s.wheel_profile = read_profile_file(kData + "/profiles/MBench_S1002_v3.prw", ProfileRole::wheel);
   const Profile rail = read_profile_file(kData + "/profiles/MBench_UIC60_v3.prr", ProfileRole::rail);
   for (auto& side : s.rails) side = {RailPlacement::at_gauge(rail, 0.0, 1.435)};  // canted in the file
@@ -40,7 +42,11 @@ TEST(ContactBenchmark, DefaultFastMethodAgainstStoredExactSolution) {
   std::ifstream in(kData + "/contact_benchmark/exact_reference.json");
   ASSERT_TRUE(in) << "missing " << kData << "/contact_benchmark/exact_reference.json";
   const auto ref = nlohmann::json::parse(in);
-  const auto model = benchmark_model();
+  // The stored fast figures are the fine cut's (every 0.1 mm sample a strip); the default
+  // (standard) cut is held to the same bounds against the exact solver.
+  for (const auto resolution : {ContactResolution::fine, ContactResolution::standard}) {
+  const auto model = benchmark_model(NormalMethod::semi_hertz, TangentialMethod::fastsim_3flex, resolution);
+  const bool fine = resolution == ContactResolution::fine;
   const double load = ref["load_per_wheel_N"].get<double>(), speed = ref["speed_mps"].get<double>();
   const double floor_N = 0.02 * model.setup().material.friction * load;  // as the bench: 2 % of μN
   int checked = 0;
@@ -57,14 +63,19 @@ TEST(ContactBenchmark, DefaultFastMethodAgainstStoredExactSolution) {
     const double dx = std::abs(fast.Fx_N - ex) / std::max(std::abs(ex), floor_N);
     const double dy = std::abs(fast.Fy_N - ey) / std::max(std::abs(ey), floor_N);
     // The bench's own figure for this method must come out again (same code, same inputs).
-    EXPECT_NEAR(fast.Fx_N, c["fastsim_3flex"]["Fx_N"].get<double>(), 1e-6 * std::max(1.0, std::abs(ex)));
-    EXPECT_NEAR(fast.Fy_N, c["fastsim_3flex"]["Fy_N"].get<double>(), 1e-6 * std::max(1.0, std::abs(ey)));
-    const std::string where = c["wheel"].get<std::string>() + " wheel, y " + std::to_string(k.y_m * 1e3) + " mm";
+    if (fine) {
+      EXPECT_NEAR(fast.Fx_N, c["fastsim_3flex"]["Fx_N"].get<double>(), 1e-6 * std::max(1.0, std::abs(ex)));
+      EXPECT_NEAR(fast.Fy_N, c["fastsim_3flex"]["Fy_N"].get<double>(), 1e-6 * std::max(1.0, std::abs(ey)));
+    }
+    const std::string where = std::string(fine ? "fine" : "standard") + ", " + c["wheel"].get<std::string>() +
+                              " wheel, y " + std::to_string(k.y_m * 1e3) + " mm";
     // Bounds: the measured deviation of this method (bench contact-benchmark, deviation relative
     // to max(|F_exact|, 0.02 μN)) plus 2 points. Measured Fx / Fy: y 2.5 mm tread, left 1.5 % /
     // 0.4 %, right 0.9 % / 0.5 % (near full lateral slip: Fx is 8 % of μN); y 5 mm, left (two
     // patches) 0.0 % / 0.0 %, right 0.3 % / 0.0 %; y 10 mm, yaw 24 mrad, left on the flange in full
-    // slip 0.9 % / 0.0 %, right 0.1 % / 0.0 %. A traction clamped along (ξ/L1, η/L2) instead of the
+    // slip 0.9 % / 0.0 %, right 0.1 % / 0.0 %. Standard cut (32 strips): 3.3 % / 0.6 %, 0.7 % /
+    // 0.1 %; 0.8 % / 0.1 %, 0.3 % / 0.0 %; 1.5 % / 0.5 %, 0.2 % / 0.0 % (within the same bounds).
+    // A traction clamped along (ξ/L1, η/L2) instead of the
     // slip moves them by 10-20 % (before the slip law: right 12.5 % at 2.5 mm, flange 12-15 %), SHE
     // is 13 % / 18 % off on the right tread and the flange.
     struct Bound { double y_mm; int wheel; double bx, by; };
@@ -79,6 +90,7 @@ TEST(ContactBenchmark, DefaultFastMethodAgainstStoredExactSolution) {
     ++checked;
   }
   EXPECT_EQ(checked, 6);
+  }
 }
 
 // The left flange at 7 mm, yaw 16.8 mrad: full slip, where the tangential force's vertical part

@@ -259,11 +259,14 @@ TEST(ContactCommand, ApproachGivesTheHertzLoad) {
                            " --rail-cant 0 --rail-y-mm 750 ";
   const double Estar = 82e9 / (1 - 0.28);
   // Measured against Hertz (δ = 0.05 / 0.1 mm: 32847 / 92905 N): hertz -7e-6 / +3e-6, its
-  // δ^(3/2) ratio +1.1e-5; semi-hertz +1.0e-5 / -1.2e-4, ratio -1.3e-4 (the strips on the 0.1 mm
-  // samples, the region's ends interpolated between them). Bounds 5e-5 and 5e-4; a wrong
-  // curvature (the rail's alone, or the wheel's) is 20 % or more off, a load driven instead of
-  // the approach (N ∝ δ) 30 % on the ratio.
-  for (const auto& [method, tol] : {std::pair{"hertz", 5e-5}, std::pair{"semi-hertz", 5e-4}}) {
+  // δ^(3/2) ratio +1.1e-5; semi-hertz, fine cut, +1.0e-5 / -1.2e-4, ratio -1.3e-4 (the strips on
+  // the 0.1 mm samples, the region's ends interpolated between them); semi-hertz, standard cut
+  // (32 strips, docs/PHYSICS.md 4), -7.3e-4 / -8.0e-4 (δ the largest of the strips' centres, up
+  // to half a strip from the peak). Bounds 5e-5, 5e-4 and 1e-3; a wrong curvature (the rail's
+  // alone, or the wheel's) is 20 % or more off, a load driven instead of the approach (N ∝ δ)
+  // 30 % on the ratio.
+  for (const auto& [method, tol] : {std::pair{"hertz", 5e-5}, std::pair{"semi-hertz --resolution fine", 5e-4},
+                                    std::pair{"semi-hertz", 1e-3}}) {
     double load[2];
     for (int i = 0; i < 2; ++i) {
       const double delta_mm = 0.05 * (i + 1);

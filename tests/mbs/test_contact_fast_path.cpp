@@ -55,6 +55,10 @@ WheelsetContactModel model_for(const nlohmann::json& args) {
     for (auto& side : s.rails) side.push_back(RailPlacement::at_gauge(rail, cant, 1.435, 0.014));
   }
   s.tangential = tangential_of(args);
+  // The discretisation the references were made with (every 0.1 mm sample a strip): this test
+  // keeps the fine path's speed-ups checked; the standard resolution is checked against the
+  // converged fine grid in test_contact_resolution.cpp.
+  s.resolution = ContactResolution::fine;
   return WheelsetContactModel(std::move(s));
 }
 

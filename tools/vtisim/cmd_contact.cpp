@@ -44,7 +44,7 @@ struct ContactArgs {
   double friction = 0.3, shear_modulus_pa = 82e9, poisson = 0.28;
   int exact_elements = 24;
   std::string resolution = "standard";
-  int strips_per_patch = 24, fastsim_cells = 12;
+  int strips_per_patch = 32, fastsim_cells = 12;
   double grid_step_mm = 0.1;
   bool json = false;
   std::string normal = "semi-hertz", tangential = "fastsim_3flex";
@@ -365,7 +365,7 @@ const CommandRegistration reg{CommandSpec{
                      "problem's grid; --json adds the adhesion/slip split)")
           ->check(CLI::IsMember({"fastsim", "fastsim_3flex", "strip_theory", "she", "exact"}))->capture_default_str();
       cmd.add_option("--resolution", a->resolution,
-                     "Discretisation of each patch: standard (about 24 strips across every patch, 12 FastSim cells "
+                     "Discretisation of each patch: standard (32 strips across every patch, 12 FastSim cells "
                      "each) or fine (every 0.1 mm sample a strip, 20 cells); docs/PHYSICS.md 4")
           ->check(CLI::IsMember({"standard", "fine"}))->capture_default_str();
       cmd.add_option("--grid-step-mm", a->grid_step_mm,
