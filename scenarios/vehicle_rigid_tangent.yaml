@@ -15,6 +15,7 @@ vehicle:
 contact:
   normal: semi_hertz       # semi_hertz | hertz [semi_hertz]
   tangential: fastsim_3flex  # fastsim_strip | fastsim_3flex | strip_theory | she [fastsim_3flex]
+  resolution: standard     # standard (32 strips per patch) | fine (every 0.1 mm sample) [standard]
   friction: 0.3            # friction coefficient [0.3]
   rail_inclination: 0.025  # rail cant, rad (1:40) [0.025]
   gauge_m: 1.435           # track gauge, m [1.435]

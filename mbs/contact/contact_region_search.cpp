@@ -80,19 +80,25 @@ struct BlockBoundPose {
   }
 };
 
-double block_bound(const WheelOnRail& m, const BlockBoundPose& p, std::size_t b) {
+// The same over the blocks [b0, b1] together (the standard search's coarse scan).
+double block_range_bound(const WheelOnRail& m, const BlockBoundPose& p, std::size_t b0, std::size_t b1) {
   constexpr double kRounding = 1e-9;  // m: far above the few 1e-16 m of rounding in the map
   const WheelSamples& w = *m.wheel;
   const RailGrid& g = *m.rail;
-  const std::size_t first = b * WheelSamples::kBlock;
-  const std::size_t last_j = std::min(w.e_m.size(), first + WheelSamples::kBlock) - 1;
+  const std::size_t first = b0 * WheelSamples::kBlock;
+  const std::size_t last_j = std::min(w.e_m.size(), (b1 + 1) * WheelSamples::kBlock) - 1;
   const double A = p.A, B = p.B;
   const double e0 = w.e_m[first] * m.cy, e1 = w.e_m[last_j] * m.cy;  // e0 <= e1
-  const double h0 = w.block_h_min_m[b], h1 = w.block_h_max_m[b];
+  double h0 = w.block_h_min_m[b0], h1 = w.block_h_max_m[b0], max_slope = w.block_max_abs_slope[b0];
+  for (std::size_t b = b0 + 1; b <= b1; ++b) {
+    h0 = std::min(h0, w.block_h_min_m[b]);
+    h1 = std::max(h1, w.block_h_max_m[b]);
+    max_slope = std::max(max_slope, w.block_max_abs_slope[b]);
+  }
   // The silhouette shift of this block's samples: sin θ = dh/de tan ψ (clamped as in the map) is
   // at most its largest slope times tan ψ, the radius at most its largest |h|.
   const double abs_h = std::max(std::abs(h0), std::abs(h1));
-  const double st = std::min(0.99, w.block_max_abs_slope[b] * p.abs_tan_yaw);
+  const double st = std::min(0.99, max_slope * p.abs_tan_yaw);
   const double de = abs_h * st * p.abs_sin_yaw, dh = abs_h * (1 - std::sqrt(1 - st * st));
   const double widen = std::abs(A) * de + std::abs(B) * dh;
   const double eta_lo = p.eta_c + std::min(A * e0, A * e1) + std::min(B * h0, B * h1) - widen - kRounding;
@@ -110,6 +116,8 @@ double block_bound(const WheelOnRail& m, const BlockBoundPose& p, std::size_t b)
   for (std::size_t rb = k_lo / RailShape::kBlock; rb <= k_hi / RailShape::kBlock; ++rb) z_rail = std::max(z_rail, top[rb]);
   return g.origin_z_m + z_rail - z_lo + kRounding;
 }
+
+double block_bound(const WheelOnRail& m, const BlockBoundPose& p, std::size_t b) { return block_range_bound(m, p, b, b); }
 
 // The samples interpenetration() keeps from a to b (both included): a run of samples farther
 // than kFarGap_m from the rail by its two ends only.
@@ -265,12 +273,23 @@ void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& r
   const auto stride = static_cast<std::size_t>(std::clamp(std::lround(kCoarseStep_m / spacing), 1L, 16L));
 
   // 1. Coarse samples at every stride-th wheel sample (fixed to the wheel); those beside the rail
-  //    break the adjacency. No block bound: at this stride a block holds two coarse samples, and
-  //    the bound costs more than they do.
+  //    or in a cleared span break the adjacency. The bound is taken over spans of kSpanBlocks
+  //    blocks (at this stride one block holds two coarse samples, which cost less than its bound).
+  constexpr std::size_t kSpanBlocks = 4, kSpan = kSpanBlocks * WheelSamples::kBlock;
+  const std::size_t blocks = wheel.block_h_min_m.size();
+  const BlockBoundPose bound_pose(map);
   thread_local std::vector<GapSample> coarse;
   coarse.clear();
   GapSample q;
+  std::size_t span = std::numeric_limits<std::size_t>::max();
+  bool span_clear = false;
   for (std::size_t j = (map.j_begin + stride - 1) / stride * stride; j < map.j_end; j += stride) {
+    if (j / kSpan != span) {
+      span = j / kSpan;
+      const std::size_t b0 = span * kSpanBlocks, b1 = std::min(blocks - 1, b0 + kSpanBlocks - 1);
+      span_clear = block_range_bound(map, bound_pose, b0, b1) <= 0;
+    }
+    if (span_clear) continue;
     if (!map.sample(j, q)) continue;
     if (std::isnan(q.d_m)) return find_contact_regions_reference(wheel, rail, pose, merge_gap_m, out);
     coarse.push_back(q);

@@ -130,8 +130,8 @@ enum class RailFace { running, check };
 // How finely each patch is cut (docs/PHYSICS.md §4, "Discretisation"). fine: every sample of the
 // grid_step_m grid in contact is a strip (merged to at most 40 for FastSim, 20 cells per strip);
 // standard: about strips_per_patch strips across each patch whatever its width, fastsim_cells
-// cells per strip (a 22 mm tread patch and a 3 mm flange patch alike). The exact methods always
-// take the fine samples.
+// cells per strip (a 22 mm tread patch and a 3 mm flange patch alike). Only the semi-Hertzian
+// normal method is cut so; Hertz (one ellipse) and the exact methods keep the fine samples.
 enum class ContactResolution { standard, fine };
 
 struct RailPlacement {

@@ -216,7 +216,7 @@ WheelsetContactModel::Impl::SideResult WheelsetContactModel::Impl::evaluate_side
     if (first_touch && !sideways) {
       find_contact_regions_reference(surface, grids[r], pose, setup.patch_merge_gap_m, regions);
       out.max_vertical_penetration = std::max(out.max_vertical_penetration, regions.deepest_m);
-    } else if (setup.resolution == ContactResolution::standard && setup.normal != NormalMethod::exact) {
+    } else if (setup.resolution == ContactResolution::standard && setup.normal == NormalMethod::semi_hertz) {
       find_contact_regions_resampled(surface, grids[r], pose, setup.patch_merge_gap_m, setup.strips_per_patch, regions);
     } else {
       find_contact_regions(surface, grids[r], pose, setup.patch_merge_gap_m, regions);
@@ -249,7 +249,9 @@ void WheelsetContactModel::Impl::patch(Side side, int rail_index, const RailGrid
   const double sg = sign_of(side);
   thread_local std::vector<InterpenetrationSample> smp;
   smp.clear();
-  const bool standard = setup.resolution == ContactResolution::standard && setup.normal != NormalMethod::exact;
+  // The standard cut is the semi-Hertzian strips' (Hertz is one ellipse from the deepest sample
+  // and the region's ends: it keeps the fine search, unchanged; the exact methods their grid).
+  const bool standard = setup.resolution == ContactResolution::standard && setup.normal == NormalMethod::semi_hertz;
   // Meusnier: the rolling-direction curvature is cos γ / (2 r) with γ the normal's angle from the
   // wheel's radius (vertical); in a check rail's turned frame γ = γ_grid - search rotation. It is
   // floored at cos 89°: a normal along the axle (flat back face on a vertical rail face) would be

@@ -548,16 +548,18 @@ TEST(TurnoutRoute, WheelPathCrossingKeepsTheWheelLevelThroughTheTransfer) {
   // its plain-track height at the handover).
   EXPECT_GT(before.slope_max - before.slope_min, 0.025);
   EXPECT_GT(before.off_level, 5e-3);
-  // Designed: measured a 1.2 mrad turn (the contact's ripple as the nose's width passes its
-  // 1 mm profile slices) and 0.011 mm off level; 2.4 mrad is what the 2 % target needs
+  // Designed: measured a 1.1 mrad turn (the contact's ripple as the nose's width passes its
+  // 1 mm profile slices; 1.2 with the fine contact cut) and 0.010 mm off level (0.011); 2.4 mrad is what the 2 % target needs
   // (TURNOUT.md 9), a 0.1 mm step or a 2 mrad ramp left in the design fails these.
   EXPECT_LT(after.slope_max - after.slope_min, 0.0016);
   EXPECT_LT(after.off_level, 0.02e-3);
-  // The load passes from wing to nose within 4 cm of the handover (measured: the nose carries
-  // from 3 cm before it, the wing until 3 cm after, 1 cm steps; the plain crossing's passes
-  // within 1 cm, 41.70 .. 41.71 m).
+  // The load passes from wing to nose within 4 cm before and 6 cm after the handover (measured
+  // with the standard contact cut, docs/PHYSICS.md 4: the nose carries from 3 cm before it, the
+  // wing more than 1 % of W until 5 cm after, 1 cm steps; the fine 0.1 mm cut gave 3 cm after: its
+  // few strips on the wing's narrow last patch carry 8-23 % too little, as on a flange; the plain
+  // crossing's passes within 1 cm, 41.70 .. 41.71 m).
   EXPECT_GE(after.nose_first, x_h - 0.04);
-  EXPECT_LE(after.wing_last, x_h + 0.04);
+  EXPECT_LE(after.wing_last, x_h + 0.06);
   EXPECT_GT(after.wing_last, after.nose_first + 0.03);
   // The two rails' vertical loads make up the wheel's W (bisected to 23 mm / 2^50): measured
   // within 1e-7 N.
