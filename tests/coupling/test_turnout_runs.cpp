@@ -111,12 +111,13 @@ TEST(TurnoutRuns, LoadPassesFromStockToSwitchRailAt5kmh) {
   // The sum over the rails stays near the static load. At rest the wheelset stands rolled on
   // the stock rail bent away by the entry angle and its bogie rolled with it
   // (VehicleSide::settle_wheelsets), the primary springs sharing the roll: 1R carries
-  // 52.9 kN (−3.0 % of W) at x = 11.395 m. Measured −6.05 % .. +2.12 % of W (the dip: the
-  // wheelset starting to move laterally, as the rest state balances heights and rolls, not the
-  // lateral forces; the 2 % aimed at is not met). With the former 14 mm lowering, from x =
-  // 11.645 m: −7.4 % .. +3.6 %. Bounds 0.5 % beyond the measured values.
-  EXPECT_GT(t.q_min, 0.934 * kW);
-  EXPECT_LT(t.q_max, 1.027 * kW);
+  // 52.9 kN (−3.0 % of W) at x = 11.395 m. Measured −6.43 % .. +2.55 % of W (with the creep
+  // relaxation and the standard patch cut; before them −6.05 % .. +2.12 %, the lateral creep
+  // forces chattering: docs/PHYSICS.md 4). The dip is the wheelset starting to move laterally, as
+  // the rest state balances heights and rolls, not the lateral forces; the 2 % aimed at is not
+  // met (TURNOUT.md 9). Bounds 0.5 % beyond the measured values.
+  EXPECT_GT(t.q_min, 0.931 * kW);
+  EXPECT_LT(t.q_max, 1.031 * kW);
 }
 
 TEST(TurnoutRuns, LoadPassesFromWingRailToNoseAt5kmh) {
@@ -134,21 +135,21 @@ TEST(TurnoutRuns, LoadPassesFromWingRailToNoseAt5kmh) {
   EXPECT_GE(t.last_from_s, t.first_to_s) << "a handover, not a jump";
   const double first_nose = start + kSpeed_mps * t.first_to_s;
   const double last_wing = start + kSpeed_mps * t.last_from_s;
-  // Measured: the nose first carries at x = 41.6925 m, the wing rail last at 41.712 m (on rigid
-  // rails 41.702 and 41.712 .. 41.717: the loaded wing rail sits 0.4 mm lower than the unloaded nose, so
-  // the nose takes over ~1 cm earlier). Bounds about ±1 cm.
-  EXPECT_GT(first_nose, 41.680);
-  EXPECT_LT(first_nose, 41.700);
-  EXPECT_GT(last_wing, 41.698);
-  EXPECT_LT(last_wing, 41.718);
-  // The wheel's total across the transfer: measured 41.0 .. 60.9 kN (−24.9 % .. +11.7 % of W);
-  // the dips are the wheel running down the wing rail's corner (the rigid-rail wheel height
-  // falls 0.55 mm over the last 3.5 cm of the wing and rises 1 mm per 10 cm on the nose: a
-  // 0.026 slope change, 0.036 m/s at 5 km/h) and the ~8 mm-period ripple of the contact
-  // search over the wing's corner (±4 kN already before the transfer). Upper bound 1.17 W
-  // (63.8 kN): a 20 kN impact on top of W (74.5 kN) fails it; lower 0.72 W.
-  EXPECT_GT(t.q_min, 0.72 * kW);
-  EXPECT_LT(t.q_max, 1.17 * kW);
+  // Measured: the nose first carries at x = 41.6953 m, the wing rail last at 41.7175 m (on rigid
+  // rails 41.702 and 41.712 .. 41.717: the loaded wing rail sits 0.4 mm lower than the unloaded
+  // nose, so the nose takes over earlier). Bounds about ±1 cm.
+  EXPECT_GT(first_nose, 41.685);
+  EXPECT_LT(first_nose, 41.705);
+  EXPECT_GT(last_wing, 41.707);
+  EXPECT_LT(last_wing, 41.727);
+  // The wheel's total across the transfer: measured 42.1 .. 58.5 kN (−22.8 % .. +7.2 % of W;
+  // before the creep relaxation and the standard patch cut −24.9 % .. +11.7 %); the dip is the
+  // wheel running down the wing rail's corner (the rigid-rail wheel height falls 0.55 mm over
+  // the last 3.5 cm of the wing and rises 1 mm per 10 cm on the nose: a 0.026 slope change,
+  // 0.036 m/s at 5 km/h; TURNOUT.md 9). Upper bound 1.10 W (60.0 kN): a 20 kN impact on top of W
+  // fails it; lower 0.76 W (measured 0.772 W).
+  EXPECT_GT(t.q_min, 0.76 * kW);
+  EXPECT_LT(t.q_max, 1.10 * kW);
 }
 
 }  // namespace
