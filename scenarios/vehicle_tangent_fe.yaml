@@ -19,6 +19,7 @@ track:
 contact:
   normal: semi_hertz
   tangential: fastsim_3flex
+  creep_relaxation_length_m: 0.005  # creepages through a lag l/V against the coupling's creep chatter (docs/PHYSICS.md 4); 0: none [0.005]
 coupling:
   mode: new                # new | standard (overridden by --mode)
   transport: dds           # dds | inprocess: standard approach only (overridden by --transport)
