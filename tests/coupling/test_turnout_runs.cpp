@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include "coupling/coupled_run_files.hpp"
 #include "support/run_vtisim.hpp"
@@ -32,6 +34,7 @@ struct Transfer {
   double first_to_s = -1, last_from_s = -1;  // times the new rail first / the old rail last carry
   double q_min = 1e300, q_max = 0;           // of the wheel's total (wheels.csv Q_N)
   double q_start = 0;                        // the wheel's total at t = 0 (its static load)
+  std::vector<std::pair<double, double>> q_by_time;  // 1R's total (time, Q_N), every row
   bool from_alone_at_start = false, to_alone_at_end = false;
 };
 
@@ -63,6 +66,7 @@ Transfer run_window(const TempDir& dir, const std::string& tag, double start_m, 
     const auto f = split_csv(row);
     if (f.size() > 3 && f[1] == "1R") {
       if (std::stod(f[0]) == 0) t.q_start = std::stod(f[3]);
+      t.q_by_time.emplace_back(std::stod(f[0]), std::stod(f[3]));
       t.q_min = std::min(t.q_min, std::stod(f[3]));
       t.q_max = std::max(t.q_max, std::stod(f[3]));
     }
@@ -81,6 +85,35 @@ void print(const char* tag, const Transfer& t, double start_m, const std::string
               tag, to.c_str(), start_m + kSpeed_mps * t.first_to_s, from.c_str(),
               start_m + kSpeed_mps * t.last_from_s, t.q_start, t.q_min, t.q_max, kW,
               100 * (t.q_min / kW - 1), 100 * (t.q_max / kW - 1));
+}
+
+// 1R's total standing still with the leading wheelset at x: the t = 0 row of a one-step run
+// (the rest state: every wheelset settled in height and roll on the pre-loaded track).
+double load_at_rest(const TempDir& dir, double x_m, double added_mass_kg) {
+  const auto out = dir.path / ("rest_" + std::to_string(x_m));
+  auto r = run_vtisim("run " + kScenario + kCoarse + " --set solver.mass_scaling.max_added_mass_kg=" +
+                      std::to_string(added_mass_kg) + " --set vehicle.start_position_m=" +
+                      std::to_string(x_m) + " --set end_time_s=1e-5 --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& row : read_lines(out / "wheels.csv")) {
+    const auto f = split_csv(row);
+    if (f.size() > 3 && f[1] == "1R" && std::stod(f[0]) == 0) return std::stod(f[3]);
+  }
+  ADD_FAILURE() << "no t = 0 row for 1R in " << out;
+  return 0;
+}
+
+// The rolling total around time t: the mean of the rows within ±2 ms (over the ≈ 4 ms period of
+// the wheel/track ripple at 5 km/h).
+double rolling_total(const Transfer& t, double time_s) {
+  double sum = 0;
+  int n = 0;
+  for (const auto& [time, q] : t.q_by_time)
+    if (std::fabs(time - time_s) <= 2e-3 + 1e-9) {
+      sum += q;
+      ++n;
+    }
+  return n ? sum / n : 0;
 }
 
 TEST(TurnoutRuns, LoadPassesFromStockToSwitchRailAt5kmh) {
@@ -118,6 +151,19 @@ TEST(TurnoutRuns, LoadPassesFromStockToSwitchRailAt5kmh) {
   // met (TURNOUT.md 9). Bounds 0.5 % beyond the measured values.
   EXPECT_GT(t.q_min, 0.931 * kW);
   EXPECT_LT(t.q_max, 1.031 * kW);
+  // Against the load at rest at the same place (the static reference the handover must not
+  // leave): standing still the rolled wheelset's 1R carries a load that swings by ±1.7 % of W over
+  // these 16 cm (the bent stock rail and the bearers under it, TURNOUT.md 9), so "within 2 % of
+  // the static load" is taken place by place. Measured (rolling total, mean over ±2 ms, minus
+  // the load at rest): −0.21 / −1.69 / +1.64 / +1.41 % of W at x = 11.44 / 11.48 / 11.52 /
+  // 11.56 m; bound the issue's 2 % of W. Against W itself the same run spans −6.4 … +2.6 %.
+  for (const double x : {11.44, 11.48, 11.52, 11.56}) {
+    const double rest = load_at_rest(dir, x, 200);
+    const double rolling = rolling_total(t, (x - start) / kSpeed_mps);
+    std::printf("x = %.2f m: 1R at rest %.0f N, rolling %.0f N (%+.2f %% of W)\n", x, rest, rolling,
+                100 * (rolling - rest) / kW);
+    EXPECT_NEAR(rolling, rest, 0.02 * kW) << "x = " << x;
+  }
 }
 
 TEST(TurnoutRuns, LoadPassesFromWingRailToNoseAt5kmh) {
