@@ -175,25 +175,11 @@ void interpenetration(const WheelSamples& w, const RailGrid& g, const SidePose& 
   // Hot loop (every wheel, every step): no transcendental functions per sample; the arc
   // length and the slope angle are worked out by the patch code for the few samples in contact.
   const WheelOnRail map(w, g, pose);
-  GapSample pending, q;
-  bool have_pending = false;
-  for (std::size_t j = map.j_begin; j < map.j_end; ++j) {
-    if (!map.sample(j, q)) continue;
-    // Samples more than kFarGap_m apart from the rail are kept only at the two ends of their run:
-    // that still separates two regions and gives each region its true outer neighbours.
-    if (q.d_m < -kFarGap_m) {
-      if (out.empty() || out.back().d_m >= -kFarGap_m) {
-        out.push_back(q);
-        have_pending = false;
-      } else {
-        pending = q;
-        have_pending = true;
-      }
-      continue;
-    }
-    if (have_pending) out.push_back(pending), have_pending = false;
-    out.push_back(q);
-  }
+  FarGapThinning thin;
+  GapSample q;
+  for (std::size_t j = map.j_begin; j < map.j_end; ++j)
+    if (map.sample(j, q)) thin.add(q, out);
+  thin.finish(out);
 }
 
 void complete_region(const RailGrid& g, std::span<GapSample> gap, std::size_t j0, std::size_t j1) {

@@ -141,6 +141,35 @@ struct WheelOnRail {
 // Samples farther than this from the rail are kept in `interpenetration` only at the ends of their run.
 constexpr double kFarGap_m = 1e-3;
 
+// That rule, sample by sample: add() every sample in order, finish() after the last. A run of
+// samples more than kFarGap_m clear of the rail keeps its first and its last; every other sample
+// is kept: that still separates two regions and gives each region its true outer neighbours.
+// Shared by the full search and the region search so both keep the same samples.
+class FarGapThinning {
+ public:
+  void add(const GapSample& q, std::vector<GapSample>& out) {
+    if (q.d_m < -kFarGap_m) {
+      if (out.empty() || out.back().d_m >= -kFarGap_m) {
+        out.push_back(q);
+        have_pending_ = false;
+      } else {
+        pending_ = q;
+        have_pending_ = true;
+      }
+      return;
+    }
+    finish(out);
+    out.push_back(q);
+  }
+  void finish(std::vector<GapSample>& out) {
+    if (have_pending_) out.push_back(pending_), have_pending_ = false;
+  }
+
+ private:
+  GapSample pending_;
+  bool have_pending_ = false;
+};
+
 // Fills `out` with the samples of the wheel that lie over the rail grid, in order; the fields
 // marked * are left zero (the hot loop stays free of transcendental functions). Of a run of
 // samples more than 1 mm clear of the rail only its first and last are kept.

@@ -124,24 +124,11 @@ double block_bound(const WheelOnRail& m, const BlockBoundPose& p, std::size_t b)
 void kept_between(const WheelOnRail& map, const GapSample& a, const GapSample& b, std::vector<GapSample>& between) {
   between.clear();
   between.push_back(a);
-  GapSample pending, s;
-  bool have_pending = false;
-  for (std::size_t i = a.wheel_index + 1; i < static_cast<std::size_t>(b.wheel_index); ++i) {
-    if (!map.sample(i, s)) continue;
-    if (s.d_m < -kFarGap_m) {
-      if (between.back().d_m >= -kFarGap_m) {
-        between.push_back(s);
-        have_pending = false;
-      } else {
-        pending = s;
-        have_pending = true;
-      }
-      continue;
-    }
-    if (have_pending) between.push_back(pending), have_pending = false;
-    between.push_back(s);
-  }
-  if (have_pending) between.push_back(pending);
+  FarGapThinning thin;
+  GapSample s;
+  for (std::size_t i = a.wheel_index + 1; i < static_cast<std::size_t>(b.wheel_index); ++i)
+    if (map.sample(i, s)) thin.add(s, between);
+  thin.finish(between);
   between.push_back(b);
 }
 
