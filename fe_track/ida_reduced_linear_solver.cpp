@@ -4,11 +4,12 @@
 #include <ctime>
 #include <stdexcept>
 
-#include <Eigen/CholmodSupport>
 #include <fmt/format.h>
 #include <ida/ida.h>
 #include <ida/ida_ls.h>
 #include <nvector/nvector_serial.h>
+
+#include "fe_track/cholmod_llt.hpp"
 
 namespace vti::fe {
 
@@ -36,7 +37,7 @@ std::vector<double> values_on(const SpMat& pattern, const SpMat& X) {
 }  // namespace
 
 struct IdaReducedLinearSolver::Factor {
-  Eigen::CholmodSimplicialLLT<SpMat, Eigen::Lower> llt;  // analysed once, refactorised in place
+  CholmodLLT llt;               // analysed once, refactorised in place
   double cj = 0;                // the c_j it holds (0: none)
   std::vector<char> closed;     // the closed gaps it holds
   std::uint64_t last_use = 0;
@@ -49,9 +50,10 @@ static bool same_cj(double a, double b) { return std::abs(a - b) <= 1e-9 * std::
 
 IdaReducedLinearSolver::IdaReducedLinearSolver(SUNContext ctx, const SpMat& M, const SpMat& C,
                                                const SpMat& K, const std::vector<char>& spring_only,
+                                               const ForceBalanceRows& rows,
                                                const std::vector<GapSupport>& gaps,
                                                int cached_factors)
-    : n_(static_cast<int>(K.rows())), spring_only_(spring_only), gaps_(gaps),
+    : n_(static_cast<int>(K.rows())), spring_only_(spring_only), gaps_(gaps), rows_(rows),
       cached_factors_(cached_factors) {
   if (cached_factors_ < 1)
     throw std::invalid_argument("IDA (linear_solver cholmod_reduced): at least one cached factor");
@@ -83,19 +85,8 @@ IdaReducedLinearSolver::IdaReducedLinearSolver(SUNContext ctx, const SpMat& M, c
     while (pattern_.innerIndexPtr()[pos] != g.dof) ++pos;
     gap_diag_.push_back(pos);
   }
-  // P = C + c_j M on the pattern of C and M alone: on A's pattern its product would also pass
-  // over K's entries as zeros (the same sums, about twice the memory traffic).
-  t.clear();
-  for (const SpMat* X : {&C, &M})
-    for (int c = 0; c < n_; ++c)
-      for (SpMat::InnerIterator it(*X, c); it; ++it) t.emplace_back(it.row(), c, 0.0);
-  P_.resize(n_, n_);
-  P_.setFromTriplets(t.begin(), t.end());
-  P_.makeCompressed();
-  c_on_P_ = values_on(P_, C);
-  m_on_P_ = values_on(P_, M);
   closed_.assign(gaps.size(), 0);
-  rhs_ = bx_d_ = dx_ = Eigen::VectorXd::Zero(n_);
+  rhs_ = dx_ = Eigen::VectorXd::Zero(n_);
 
   ls_ = SUNLinSolNewEmpty(ctx);
   placeholder_ = SUNMatNewEmpty(ctx);
@@ -201,11 +192,6 @@ int IdaReducedLinearSolver::solve(const double* b, double* x) {
     last_error_ = "IDA solved before it set up the linear solver";
     return SUNLS_PACKAGE_FAIL_UNREC;
   }
-  if (P_cj_ != cj) {
-    double* p = P_.valuePtr();
-    for (std::size_t q = 0; q < c_on_P_.size(); ++q) p[q] = c_on_P_[q] + cj * m_on_P_[q];
-    P_cj_ = cj;
-  }
   Factor* f = nullptr;
   try {
     f = &factor_for(cj);  // the closed set may have changed since the setup
@@ -217,28 +203,31 @@ int IdaReducedLinearSolver::solve(const double* b, double* x) {
   const int n = n_;
   const double* bx = b;
   const double* bv = b + n;
-  // A δx = b_f + (C + c_j M) b_x(differential rows) + closed gaps' dampers (header).
-  for (int i = 0; i < n; ++i) {
-    const bool s = spring_only_[i];
-    rhs_[i] = s ? bx[i] : bv[i];
-    bx_d_[i] = s ? 0.0 : bx[i];
-  }
-  rhs_.noalias() += P_ * bx_d_;
+  // A δx = b_f + (C + c_j M) b_x + closed gaps' dampers (header), the product by rows
+  // (fe_track/force_balance_rows.hpp). A spring-only dof's column of C and M is empty
+  // (checked at construction), so its b_x, a placeholder row's, enters nothing.
+  double* rhs = rhs_.data();
+  for (int i = 0; i < n; ++i)
+    rhs[i] = (spring_only_[i] ? bx[i] : bv[i]) + rows_.damping_row(i, bx) + cj * rows_.mass_row(i, bx);
   for (std::size_t k = 0; k < gaps_.size(); ++k) {
     if (!closed_[k]) continue;
     const int d = gaps_[k].dof;
-    rhs_[d] += spring_only_[d] ? -gaps_[k].c_Ns_per_m * bv[d] : gaps_[k].c_Ns_per_m * bx[d];
+    rhs[d] += spring_only_[d] ? -gaps_[k].c_Ns_per_m * bv[d] : gaps_[k].c_Ns_per_m * bx[d];
   }
-  dx_ = f->llt.solve(rhs_);
+  if (!f->llt.solve_into(rhs, dx_.data())) {
+    last_error_ = "CHOLMOD could not solve (out of memory)";
+    return SUNLS_PACKAGE_FAIL_UNREC;
+  }
   // δv = c_j δx − b_x on differential rows, b_v on the placeholders.
+  double sum = 0;  // NaN or Inf anywhere makes it non-finite
   for (int i = 0; i < n; ++i) {
     x[n + i] = spring_only_[i] ? b[n + i] : cj * dx_[i] - b[i];
     x[i] = dx_[i];
+    sum += x[i] + x[n + i];
   }
   ++solves_;
   solve_cpu_s_ += thread_cpu_s() - c0;
-  for (int i = 0; i < 2 * n; ++i)
-    if (!std::isfinite(x[i])) return SUNLS_PACKAGE_FAIL_REC;
+  if (!std::isfinite(sum)) return SUNLS_PACKAGE_FAIL_REC;
   return SUNLS_SUCCESS;
 }
 

@@ -39,18 +39,20 @@
 #include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_matrix.h>
 
+#include "fe_track/force_balance_rows.hpp"
 #include "fe_track/track_system.hpp"
 
 namespace vti::fe {
 
 class IdaReducedLinearSolver {
  public:
-  // M, C, K must outlive the solver; `spring_only` marks the massless dofs without a damper
+  // M, C, K and `rows` (the same matrices by rows) must outlive the solver; `spring_only` marks the massless dofs without a damper
   // (x algebraic, v = 0 placeholder), as ImplicitTrackSolver lays out its residual.
   // `cached_factors`: how many factors (c_j, closed gaps) are kept.
   IdaReducedLinearSolver(SUNContext ctx, const Eigen::SparseMatrix<double>& M,
                          const Eigen::SparseMatrix<double>& C, const Eigen::SparseMatrix<double>& K,
-                         const std::vector<char>& spring_only, const std::vector<GapSupport>& gaps,
+                         const std::vector<char>& spring_only, const ForceBalanceRows& rows,
+                         const std::vector<GapSupport>& gaps,
                          int cached_factors = kDefaultCachedFactors);
   // Six: order 1 and 2 at h = Δt, Δt/2, Δt/4.
   static constexpr int kDefaultCachedFactors = 6;
@@ -85,20 +87,18 @@ class IdaReducedLinearSolver {
   int n_ = 0;
   std::vector<char> spring_only_;
   std::vector<GapSupport> gaps_;
-  // K, C, M on one pattern (the union of theirs): A = K + c_j C + c_j² M, P = C + c_j M.
+  const ForceBalanceRows& rows_;  // for (C + c_j M) b_x
+  // K, C, M on one pattern (the union of theirs): A = K + c_j C + c_j² M.
   Eigen::SparseMatrix<double> pattern_;
   std::vector<double> k_on_, c_on_, m_on_;
   std::vector<long> gap_diag_;  // position of each gap dof's diagonal in pattern_
-  Eigen::SparseMatrix<double> P_;  // C + c_j M at c_j,setup, on the pattern of C and M
-  std::vector<double> c_on_P_, m_on_P_;  // C and M on P_'s pattern
   std::vector<std::unique_ptr<Factor>> factors_;  // the cache, at most cached_factors_
   int cached_factors_ = kDefaultCachedFactors;
   std::uint64_t use_clock_ = 0;  // for least-recently-used eviction
   std::vector<char> closed_;     // at the residual's last iterate
   double cj_jacobian_ = 0;       // c_j of IDA's last Jacobian call (its setup follows)
   double cj_setup_ = 0;          // c_j of the last setup (0: none yet): solves use its factor
-  double P_cj_ = 0;              // c_j that P_ holds
-  Eigen::VectorXd rhs_, bx_d_, dx_;
+  Eigen::VectorXd rhs_, dx_;
   SUNLinearSolver ls_ = nullptr;
   SUNMatrix placeholder_ = nullptr;
   long factorisations_ = 0, solves_ = 0, setups_ = 0, cache_hits_ = 0;

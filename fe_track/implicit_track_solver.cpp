@@ -12,6 +12,7 @@
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+#include "fe_track/force_balance_rows.hpp"
 #include "fe_track/ida_reduced_linear_solver.hpp"
 #include "fe_track/serial_vector_ops.hpp"
 #include "fe_track/solver_errors.hpp"
@@ -39,7 +40,8 @@ struct ImplicitTrackSolver::Impl {
   // The loads ramp over a coupling step (track_solver.hpp): f(t) = f0 + (f1 − f0)·w(t),
   // w = (t − ta)/(tb − ta) clamped to [0, 1]; f0 the loads reached by the last step. f(t) is
   // continuous, so IDA's BDF history stays valid across steps and no IDAReInit is needed.
-  Vec f0, f1, f, Kx, Cv, Mvd;
+  Vec f0, f1;
+  ForceBalanceRows rows;  // M, C, K by rows for the residual
   double ta = 0, tb = 0;
   bool need_ic = false;
   // Step control `coupling`: the largest step set (0: none yet) and whether the next IDASolve
@@ -55,6 +57,7 @@ struct ImplicitTrackSolver::Impl {
   SUNContext ctx = nullptr;
   void* ida = nullptr;
   N_Vector y = nullptr, yp = nullptr, id = nullptr, atol = nullptr;
+  double rtol = 0;
   SUNMatrix J = nullptr;
   SUNLinearSolver LS = nullptr;
   std::string last_error;
@@ -70,10 +73,9 @@ struct ImplicitTrackSolver::Impl {
     if (ctx) SUNContext_Free(&ctx);
   }
 
-  void load_at(double t) {
+  double load_weight(double t) const {
     const double span = tb - ta;
-    const double w = span > 0 ? std::clamp((t - ta) / span, 0.0, 1.0) : 1.0;
-    f = f0 + w * (f1 - f0);
+    return span > 0 ? std::clamp((t - ta) / span, 0.0, 1.0) : 1.0;
   }
 
   static int residual(realtype t, N_Vector yy, N_Vector ypv, N_Vector rr, void* user) {
@@ -82,13 +84,19 @@ struct ImplicitTrackSolver::Impl {
     const double* y = N_VGetArrayPointer(yy);
     const double* yd = N_VGetArrayPointer(ypv);
     double* r = N_VGetArrayPointer(rr);
-    CMapV x(y, n), v(y + n, n), xd(yd, n), vd(yd + n, n);
-    s.load_at(t);
-    s.Kx.noalias() = *s.K * x;
-    s.Cv.noalias() = *s.C * v;
-    s.Mvd.noalias() = *s.M * vd;
+    const double* x = y;
+    const double* v = y + n;
+    const double* xd = yd;
+    const double* vd = yd + n;
+    const double w = s.load_weight(t);
+    // One pass over the rows (fe_track/force_balance_rows.hpp): M v̇ + K x on the merged
+    // pattern, C v, and the ramped load f0 + w (f1 − f0) of section 6.
+    double sum = 0;  // NaN or Inf anywhere makes it non-finite
     for (int i = 0; i < n; ++i) {
-      const double force = s.Mvd[i] + s.Cv[i] + s.Kx[i] - s.f[i];
+      double Mvd, Kx;
+      s.rows.mass_and_stiffness_row(i, vd, x, Mvd, Kx);
+      const double load = s.f0[i] + w * (s.f1[i] - s.f0[i]);
+      const double force = Mvd + s.rows.damping_row(i, v) + Kx - load;
       if (s.spring_only[i]) {
         r[i] = force;
         r[n + i] = v[i];
@@ -96,16 +104,22 @@ struct ImplicitTrackSolver::Impl {
         r[i] = xd[i] - v[i];
         r[n + i] = force;
       }
+      sum += r[i] + r[n + i];
     }
     // Voided sleepers (docs/PHYSICS.md 1.3): the ballast force, upwards while the gap is closed.
     for (const Gap& g : s.gaps) {
       const int d = g.support.dof;
       r[g.slot] -= g.support.force_N(x[d], v[d]);
+      sum += r[g.slot];
     }
     if (s.reduced) s.reduced->note_gap_state(y);  // the iterate IDA solves at next
-    for (int i = 0; i < 2 * n; ++i)
-      if (!std::isfinite(r[i])) return 1;  // recoverable: IDA cuts the step
+    if (!std::isfinite(sum)) return 1;  // recoverable: IDA cuts the step
     return 0;
+  }
+
+  static int error_weights(N_Vector y, N_Vector ewt, void* user) {
+    auto& s = *static_cast<Impl*>(user);
+    return vti::fe::error_weights(y, ewt, s.rtol, s.atol);
   }
 
   static int jacobian(realtype, realtype cj, N_Vector yy, N_Vector, N_Vector, SUNMatrix Jm,
@@ -251,7 +265,8 @@ ImplicitTrackSolver::ImplicitTrackSolver(const TrackSystem& system, const Implic
   for (const GapSupport& g : system.gaps())
     s.gaps.push_back({g, s.spring_only[g.dof] ? g.dof : n + g.dof, -1, -1});
 
-  s.f0 = s.f1 = s.f = s.Kx = s.Cv = s.Mvd = Vec::Zero(n);
+  s.f0 = s.f1 = Vec::Zero(n);
+  s.rows = ForceBalanceRows(*s.M, *s.C, *s.K);
   check(SUNContext_Create(nullptr, &s.ctx), "SUNContext_Create");
   s.y = N_VNew_Serial(2 * n, s.ctx);
   s.yp = N_VNew_Serial(2 * n, s.ctx);
@@ -280,7 +295,9 @@ ImplicitTrackSolver::ImplicitTrackSolver(const TrackSystem& system, const Implic
   if (!s.ida) throw SolverFailure("IDACreate failed");
   check(IDASetErrHandlerFn(s.ida, &Impl::error_handler, &s), "IDASetErrHandlerFn");
   check(IDAInit(s.ida, &Impl::residual, 0.0, s.y, s.yp), "IDAInit");
-  check(IDASVtolerances(s.ida, settings.rtol, s.atol), "IDASVtolerances");
+  // rtol |y| + atol as IDASVtolerances would weigh it, in one pass (serial_vector_ops.hpp).
+  s.rtol = settings.rtol;
+  check(IDAWFtolerances(s.ida, &Impl::error_weights), "IDAWFtolerances");
   check(IDASetUserData(s.ida, &s), "IDASetUserData");
   check(IDASetMaxOrd(s.ida, 2), "IDASetMaxOrd");
   check(IDASetMaxNumSteps(s.ida, settings.max_num_steps), "IDASetMaxNumSteps");
@@ -307,7 +324,7 @@ ImplicitTrackSolver::ImplicitTrackSolver(const TrackSystem& system, const Implic
     // IDA's default δ for keeping a Newton matrix is 0.25 (advance() narrows it when the step
     // is held at the coupling step).
     s.reduced = std::make_unique<IdaReducedLinearSolver>(s.ctx, *s.M, *s.C, *s.K, s.spring_only,
-                                                         system.gaps());
+                                                         s.rows, system.gaps());
     check(s.reduced->attach(s.ida), "IDASetLinearSolver");
   }
   if (settings.step_control == IdaStepControl::coupling) {
@@ -344,7 +361,6 @@ void ImplicitTrackSolver::reset() {
   N_VConst(0.0, s.yp);
   s.f0.setZero();
   s.f1.setZero();
-  s.f.setZero();
   s.ta = s.tb = 0;
   t_ = 0;
   coupling_steps_ = 0;
@@ -513,7 +529,6 @@ void ImplicitTrackSolver::read_state(state_io::StateReader& in) {
   in.get_fixed("ida.yp", std::span<double>(N_VGetArrayPointer(s.yp), 2 * static_cast<std::size_t>(s.n)));
   in.get_fixed("ida.f0", s.f0);
   s.f1 = s.f0;
-  s.f = s.f0;
   s.ta = s.tb = t_;
   check(IDAReInit(s.ida, t_, s.y, s.yp), "IDAReInit");
   s.need_ic = false;  // y, y' were IDA's own at t: consistent

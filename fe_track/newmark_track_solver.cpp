@@ -4,9 +4,9 @@
 #include <map>
 #include <vector>
 
-#include <Eigen/CholmodSupport>
 #include <fmt/format.h>
 
+#include "fe_track/cholmod_llt.hpp"
 #include "fe_track/solver_errors.hpp"
 
 namespace vti::fe {
@@ -18,7 +18,7 @@ namespace vti::fe {
 struct NewmarkTrackSolver::Factor {
   // Simplicial: the track's K_eff is nearly banded (small supernodes), and with reference BLAS
   // the supernodal solve was the slower (fe_track/ida_reduced_linear_solver.hpp).
-  using LLT = Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
+  using LLT = CholmodLLT;
   Eigen::SparseMatrix<double> Keff;  // without the gapped supports
   std::vector<long> diag;            // position of each gap dof's diagonal in Keff's values
   std::map<std::vector<char>, std::unique_ptr<LLT>> by_active_set;
@@ -62,6 +62,7 @@ NewmarkTrackSolver::NewmarkTrackSolver(const TrackSystem& system, const NewmarkS
   }
   closed_.assign(system.gaps().size(), 0);
   factor_->factor_for(closed_, system.gaps(), dt);  // the open set: the linear track's factor
+  rows_ = ForceBalanceRows(system.M(), system.C(), system.K());
   const int n = system.dof_count();
   x_ = v_ = f_from_ = f_to_ = f_a_ = f_b_ = rhs_ = tmp_ = x_new_ = Eigen::VectorXd::Zero(n);
 }
@@ -91,22 +92,26 @@ void NewmarkTrackSolver::set_displacement(const Eigen::VectorXd& x_full) {
   f_from_ = f_to_;  // the current loads count as applied: no ramp from zero
 }
 
+void NewmarkTrackSolver::solve(CholmodLLT& factor, const Eigen::VectorXd& rhs) {
+  if (!factor.solve_into(rhs.data(), x_new_.data()))
+    throw SolverFailure(fmt::format("Newmark solver: CHOLMOD could not solve at t = {:.6g} s (out of memory)", t_));
+}
+
 void NewmarkTrackSolver::step() {
   const double dt = settings_.dt_s;
-  const auto& M = system_.M();
-  const auto& C = system_.C();
-  const auto& K = system_.K();
+  const int n = static_cast<int>(x_.size());
   const auto& gaps = system_.gaps();
-  // K_eff x_{n+1} = F_n + F_{n+1} + M(4/Δt² x_n + 4/Δt v_n) + C(2/Δt x_n) − K x_n (header).
-  tmp_ = (4.0 / (dt * dt)) * x_ + (4.0 / dt) * v_;
-  rhs_.noalias() = M * tmp_;
-  rhs_ += f_a_;  // trapezoidal rule: the loads at both ends of the step
-  rhs_ += f_b_;
-  tmp_ = (2.0 / dt) * x_;
-  rhs_.noalias() += C * tmp_;
-  rhs_.noalias() -= K * x_;
+  // K_eff x_{n+1} = F_n + F_{n+1} + M(4/Δt² x_n + 4/Δt v_n) + C(2/Δt x_n) − K x_n (header),
+  // row by row in one pass (fe_track/force_balance_rows.hpp).
+  {
+    const double* x = x_.data();
+    const double* v = v_.data();
+    for (int i = 0; i < n; ++i)
+      rhs_[i] = f_a_[i] + f_b_[i] + rows_.combined_row(i, 4.0 / (dt * dt), -1.0, 4.0 / dt, x, v) +
+                (2.0 / dt) * rows_.damping_row(i, x);
+  }
   if (gaps.empty()) {
-    x_new_ = factor_->by_active_set.begin()->second->solve(rhs_);
+    solve(*factor_->by_active_set.begin()->second, rhs_);
   } else {
     // Gapped supports (docs/PHYSICS.md 1.3) by the same trapezoidal rule: their force at
     // both ends of the step, f_gap(x_n, v_n) known, f_gap(x_{n+1}, v_{n+1}) linear in x_{n+1}
@@ -127,7 +132,7 @@ void NewmarkTrackSolver::step() {
         tmp_[g.dof] += -g.k_N_per_m * g.gap_m +
                        g.c_Ns_per_m * ((2.0 / dt) * x_[g.dof] + v_[g.dof]);
       }
-      x_new_ = factor_->factor_for(closed, gaps, dt).solve(tmp_);
+      solve(factor_->factor_for(closed, gaps, dt), tmp_);
       ++active_set_passes_;
       bool same = true;
       for (std::size_t i = 0; i < gaps.size(); ++i) {
@@ -144,8 +149,7 @@ void NewmarkTrackSolver::step() {
     closed_ = closed;
   }
   // v_{n+1} = 2/Δt (x_{n+1} − x_n) − v_n
-  tmp_ = x_new_ - x_;
-  v_ = (2.0 / dt) * tmp_ - v_;
+  for (int i = 0; i < n; ++i) v_[i] = (2.0 / dt) * (x_new_[i] - x_[i]) - v_[i];
   x_.swap(x_new_);
   t_ += dt;
   ++steps_;

@@ -22,9 +22,12 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "fe_track/force_balance_rows.hpp"
 #include "fe_track/track_solver.hpp"
 
 namespace vti::fe {
+
+class CholmodLLT;  // fe_track/cholmod_llt.hpp
 
 struct NewmarkSettings {
   double dt_s = 1e-5;  // solver.dt_s
@@ -51,7 +54,9 @@ class NewmarkTrackSolver final : public TrackSolver {
 
  private:
   struct Factor;
+  void solve(CholmodLLT& factor, const Eigen::VectorXd& rhs);  // into x_new_
   NewmarkSettings settings_;
+  ForceBalanceRows rows_;  // M, C, K by rows for the right-hand side
   std::unique_ptr<Factor> factor_;
   // Loads: f_from_ in effect at the start of the advance, f_to_ reached at its end
   // (track_solver.hpp); f_a_, f_b_ at the ends of the current Newmark step.

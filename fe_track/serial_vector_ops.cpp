@@ -120,17 +120,29 @@ void add_constant(N_Vector x, Real b, N_Vector z) {
   for (Index i = 0; i < n; ++i) zd[i] = xd[i] + b;
 }
 
-// Σ (x_i w_i)², in index order (a reordered sum would round differently).
+// Σ (x_i w_i)² in four interleaved partial sums (i mod 4), added at the end. In index order, as
+// the library sums, each addition waits for the last (about 4 cycles): IDA's 4–5 norms per
+// step on 2n values were a tenth of an IDA step. The reordered sum differs from the library's
+// within the bound of recursive summation, n·u·Σ (Higham 2002, 4.2), which the test checks.
 Real weighted_square_sum(N_Vector x, N_Vector w) {
   const Index n = length(x);
   const Real* xd = data(x);
   const Real* wd = data(w);
-  Real sum = 0;
-  for (Index i = 0; i < n; ++i) {
-    const Real p = xd[i] * wd[i];
-    sum += p * p;
+  Real s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  Index i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const Real p0 = xd[i] * wd[i], p1 = xd[i + 1] * wd[i + 1];
+    const Real p2 = xd[i + 2] * wd[i + 2], p3 = xd[i + 3] * wd[i + 3];
+    s0 += p0 * p0;
+    s1 += p1 * p1;
+    s2 += p2 * p2;
+    s3 += p3 * p3;
   }
-  return sum;
+  for (; i < n; ++i) {
+    const Real p = xd[i] * wd[i];
+    s0 += p * p;
+  }
+  return (s0 + s1) + (s2 + s3);
 }
 
 Real weighted_square_sum_masked(N_Vector x, N_Vector w, N_Vector id) {
@@ -138,13 +150,12 @@ Real weighted_square_sum_masked(N_Vector x, N_Vector w, N_Vector id) {
   const Real* xd = data(x);
   const Real* wd = data(w);
   const Real* idd = data(id);
-  Real sum = 0;
-  for (Index i = 0; i < n; ++i)
-    if (idd[i] > 0) {
-      const Real p = xd[i] * wd[i];
-      sum += p * p;
-    }
-  return sum;
+  Real s[4] = {0, 0, 0, 0};
+  for (Index i = 0; i < n; ++i) {
+    const Real p = idd[i] > 0 ? xd[i] * wd[i] : 0.0;  // a masked-out term adds an exact 0
+    s[i & 3] += p * p;
+  }
+  return (s[0] + s[1]) + (s[2] + s[3]);
 }
 
 Real wrms_norm(N_Vector x, N_Vector w) {
@@ -197,6 +208,20 @@ int scale_array(int count, Real* c, N_Vector* X, N_Vector* Z) {
 }
 
 }  // namespace
+
+int error_weights(N_Vector y, N_Vector ewt, double rtol, N_Vector atol) {
+  const Index n = length(y);
+  const Real* yd = data(y);
+  const Real* ad = data(atol);
+  Real* wd = data(ewt);
+  bool positive = true;  // no early exit: the loop stays vectorisable
+  for (Index i = 0; i < n; ++i) {
+    const Real t = rtol * std::fabs(yd[i]) + ad[i];
+    positive = positive & (t > 0);
+    wd[i] = 1 / t;
+  }
+  return positive ? 0 : -1;
+}
 
 void use_compiled_serial_ops(N_Vector v) {
   N_Vector_Ops ops = v->ops;

@@ -1,9 +1,11 @@
 // fe_track/serial_vector_ops.hpp against the library it replaces: every operation, with the
 // coefficients that pick each of the serial vector's cases (1, −1, equal, opposite, other) and
-// with the output aliasing an input, must give the same bits as libsundials' own N_V*_Serial.
-// A reordered sum or an a(x + y) computed as ax + ay would differ in the last bit here.
+// with the output aliasing an input, must give the same bits as libsundials' own N_V*_Serial
+// (an a(x + y) computed as ax + ay would differ in the last bit here); the norms, summed in four
+// partial sums, within the error bound of the library's recursive sum.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -85,16 +87,55 @@ TEST(SerialVectorOps, ScaleConstAbsInvProdAddConst) {
     }
 }
 
-TEST(SerialVectorOps, NormsAreTheSameBits) {
+// The norms sum in four partial sums: against the library's index-order sum within the bound
+// of recursive summation, |error| ≤ (n − 1)·u·Σ|terms| (Higham 2002, eq. 4.4), u = 2^-53 — a
+// rounding-level difference; a dropped, doubled or mis-weighted term (≥ 1e-6 of the sum here)
+// is far outside it.
+TEST(SerialVectorOps, NormsWithinTheSummationBound) {
   Vectors v(3);
   for (sunindextype i = 0; i < kLength; ++i)  // a mask as IDA's id: 0 or 1
     NV_Ith_S(v.lib[2], i) = NV_Ith_S(v.own[2], i) = i % 3 == 0 ? 0.0 : 1.0;
-  EXPECT_EQ(N_VWrmsNorm(v.lib[0], v.lib[1]), N_VWrmsNorm(v.own[0], v.own[1]));
-  EXPECT_EQ(N_VWSqrSumLocal(v.lib[0], v.lib[1]), N_VWSqrSumLocal(v.own[0], v.own[1]));
-  EXPECT_EQ(N_VWrmsNormMask(v.lib[0], v.lib[1], v.lib[2]),
-            N_VWrmsNormMask(v.own[0], v.own[1], v.own[2]));
-  EXPECT_EQ(N_VWSqrSumMaskLocal(v.lib[0], v.lib[1], v.lib[2]),
-            N_VWSqrSumMaskLocal(v.own[0], v.own[1], v.own[2]));
+  const double bound = static_cast<double>(kLength - 1) * 0x1p-53;
+  auto expect_close = [&](double lib, double own, const char* what) {
+    EXPECT_LE(std::abs(own - lib), bound * lib) << what;
+    EXPECT_GT(lib, 0) << what;
+  };
+  expect_close(N_VWSqrSumLocal(v.lib[0], v.lib[1]), N_VWSqrSumLocal(v.own[0], v.own[1]),
+               "N_VWSqrSumLocal");
+  expect_close(N_VWSqrSumMaskLocal(v.lib[0], v.lib[1], v.lib[2]),
+               N_VWSqrSumMaskLocal(v.own[0], v.own[1], v.own[2]), "N_VWSqrSumMaskLocal");
+  // sqrt halves the relative difference.
+  expect_close(N_VWrmsNorm(v.lib[0], v.lib[1]), N_VWrmsNorm(v.own[0], v.own[1]), "N_VWrmsNorm");
+  expect_close(N_VWrmsNormMask(v.lib[0], v.lib[1], v.lib[2]),
+               N_VWrmsNormMask(v.own[0], v.own[1], v.own[2]), "N_VWrmsNormMask");
+  // Lengths that are not a multiple of four take the tail loop.
+  for (sunindextype len : {1, 2, 3, 5, 7}) {
+    N_Vector a = N_VMake_Serial(len, NV_DATA_S(v.lib[0]), v.ctx);
+    N_Vector w = N_VMake_Serial(len, NV_DATA_S(v.lib[1]), v.ctx);
+    N_Vector b = N_VMake_Serial(len, NV_DATA_S(v.lib[0]), v.ctx);
+    N_Vector x = N_VMake_Serial(len, NV_DATA_S(v.lib[1]), v.ctx);
+    vti::fe::use_compiled_serial_ops(b);
+    const double lib = N_VWSqrSumLocal(a, w), own = N_VWSqrSumLocal(b, x);
+    EXPECT_LE(std::abs(own - lib), static_cast<double>(len) * 0x1p-53 * lib) << len;
+    for (N_Vector u : {a, w, b, x}) N_VDestroy(u);
+  }
+}
+
+// IDA's own weights for IDASVtolerances are |y| (N_VAbs), rtol·|y| + atol (N_VLinearSum),
+// their minimum > 0 (N_VMin), 1/· (N_VInv): the one-pass function gives the same bits.
+TEST(SerialVectorOps, ErrorWeightsAreIdasBits) {
+  Vectors v(3);
+  const double rtol = 1e-4;
+  for (sunindextype i = 0; i < kLength; ++i) NV_Ith_S(v.lib[1], i) = 1e-8 * (1 + i % 5);
+  N_VAbs(v.lib[0], v.lib[2]);
+  N_VLinearSum(rtol, v.lib[2], 1.0, v.lib[1], v.lib[2]);
+  ASSERT_GT(N_VMin(v.lib[2]), 0);
+  N_VInv(v.lib[2], v.lib[2]);
+  ASSERT_EQ(0, vti::fe::error_weights(v.lib[0], v.own[2], rtol, v.lib[1]));
+  EXPECT_EQ(0, std::memcmp(NV_DATA_S(v.lib[2]), NV_DATA_S(v.own[2]), kLength * sizeof(double)));
+  NV_Ith_S(v.lib[1], 7) = 0;  // atol 0 where y is 0: no weight
+  NV_Ith_S(v.lib[0], 7) = 0;
+  EXPECT_EQ(-1, vti::fe::error_weights(v.lib[0], v.own[2], rtol, v.lib[1]));
 }
 
 TEST(SerialVectorOps, FusedAndArrayOperations) {
