@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "fe_track/cholmod_llt.hpp"
+#include "fe_track/lumped_mass.hpp"
 #include "fe_track/solver_errors.hpp"
 
 namespace vti::fe {
@@ -47,8 +48,18 @@ NewmarkTrackSolver::NewmarkTrackSolver(const TrackSystem& system, const NewmarkS
     : TrackSolver(system), settings_(settings), factor_(std::make_unique<Factor>()) {
   const double dt = settings.dt_s;
   if (!(dt > 0)) throw std::invalid_argument("Newmark solver: the step must be > 0");
+  // The mass matrix integrated: consistent, or lumped as the explicit solver's (header).
+  Eigen::SparseMatrix<double> M = system.M();
+  if (settings.lumped_mass) {
+    const Eigen::VectorXd m = lump_mass(system.model()).m;
+    M = Eigen::SparseMatrix<double>(m.size(), m.size());
+    std::vector<Eigen::Triplet<double>> diag;
+    for (int i = 0; i < m.size(); ++i)
+      if (m[i] != 0) diag.emplace_back(i, i, m[i]);
+    M.setFromTriplets(diag.begin(), diag.end());
+  }
   Eigen::SparseMatrix<double>& Keff = factor_->Keff;
-  Keff = system.K() + (2.0 / dt) * system.C() + (4.0 / (dt * dt)) * system.M();
+  Keff = system.K() + (2.0 / dt) * system.C() + (4.0 / (dt * dt)) * M;
   Keff.makeCompressed();
   for (const GapSupport& g : system.gaps()) {
     const int d = g.dof;
@@ -62,7 +73,7 @@ NewmarkTrackSolver::NewmarkTrackSolver(const TrackSystem& system, const NewmarkS
   }
   closed_.assign(system.gaps().size(), 0);
   factor_->factor_for(closed_, system.gaps(), dt);  // the open set: the linear track's factor
-  rows_ = ForceBalanceRows(system.M(), system.C(), system.K());
+  rows_ = ForceBalanceRows(M, system.C(), system.K());
   const int n = system.dof_count();
   x_ = v_ = f_from_ = f_to_ = f_a_ = f_b_ = rhs_ = tmp_ = x_new_ = Eigen::VectorXd::Zero(n);
 }
@@ -183,6 +194,7 @@ nlohmann::json NewmarkTrackSolver::report() const {
       {"solver", "newmark"},
       {"integrator", "Newmark average acceleration, CHOLMOD, one factorisation per set of closed "
                      "gapped supports (docs/PHYSICS.md 1.2)"},
+      {"mass", settings_.lumped_mass ? "lumped" : "consistent"},
       {"gapped_supports", static_cast<long>(system_.gaps().size())},
       {"factorisations", factor_->factorisations},
       {"active_set_passes", active_set_passes_},

@@ -31,6 +31,10 @@ class CholmodLLT;  // fe_track/cholmod_llt.hpp
 
 struct NewmarkSettings {
   double dt_s = 1e-5;  // solver.dt_s
+  // solver.implicit.mass: the model's consistent M (default), or the explicit solver's lumped
+  // diagonal (fe_track/lumped_mass.hpp), so that a comparison of the two approaches can tell the
+  // mass matrix's share of a difference from the time integration's.
+  bool lumped_mass = false;
 };
 
 class NewmarkTrackSolver final : public TrackSolver {

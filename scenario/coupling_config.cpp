@@ -117,6 +117,14 @@ fe::TrackSolverSettings read_track_solver_settings(const Scenario& sc, fe::Integ
   ts.explicit_lumped = read_explicit_settings(sc);
   ts.ida = read_implicit_settings(sc);
   ts.newmark.dt_s = ts.explicit_lumped.dt_s > 0 ? ts.explicit_lumped.dt_s : 1e-5;
+  // The implicit track's mass matrix (fe_track/newmark_track_solver.hpp): IDA integrates the
+  // consistent M only.
+  const bool lumped =
+      sc.choice("solver.implicit.mass", {"consistent", "lumped"}, "consistent") == "lumped";
+  if (lumped && integrator == fe::Integrator::ida)
+    sc.fail("solver.implicit.mass",
+            "consistent with solver.implicit.method ida (lumped is available with newmark)");
+  ts.newmark.lumped_mass = lumped;
   return ts;
 }
 

@@ -169,6 +169,32 @@ TEST(CliRunMovingLoads, BadLoadInputIsAClearError) {
   }
 }
 
+// solver.implicit.mass (fe_track/newmark_track_solver.hpp): Newmark integrates the lumped mass
+// on request and says so in report.json; IDA has the consistent mass only, and a lumped request
+// for it is refused naming the key, before anything is written.
+TEST(CliRunMovingLoads, ImplicitMassChoice) {
+  TempDir dir("ml_mass");
+  {
+    const auto out = dir.path / "newmark";
+    auto r = run_vtisim(kRunTangent + " --set end_time_s=0.0002 --set solver.method=newmark" +
+                        " --set solver.dt_s=1e-5 --set solver.implicit.mass=lumped --quiet --out " +
+                        out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+    EXPECT_EQ(report.value("mass", ""), "lumped") << report.dump(1);
+  }
+  {
+    const auto out = dir.path / "ida";
+    auto r = run_vtisim(kRunTangent + " --set end_time_s=0.0002 --set solver.method=implicit" +
+                        " --set solver.dt_s=1e-5 --set solver.implicit.mass=lumped --quiet --out " +
+                        out.string());
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("solver.implicit.mass"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("newmark"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out / "report.json"));
+  }
+}
+
 // Issue 12, item 7: --mode and --transport choose how a vehicle and the FE track are coupled;
 // a moving-load or rigid-track scenario ignored them silently and ran. Now refused, naming the
 // kind of scenario, before anything is written.

@@ -207,3 +207,46 @@ TEST(SolverAgreement, MassScaledExplicitConvergesToTheUnscaledAnswer) {
   EXPECT_LT(e50, 0.03);
   EXPECT_LT(e5, 0.5 * e50);
 }
+
+// solver.implicit.mass: lumped (fe_track/newmark_track_solver.hpp). A wheel load put on at once
+// at s = 5 m rings the rail up to the highest modes, where lumped and consistent mass differ
+// most. Newmark at 1 µs with the lumped mass integrates the explicit solver's model, so its rail
+// deflection history under the load follows the explicit solver's (the other integrator of the
+// same equations) much closer than Newmark with the consistent mass does.
+TEST(SolverAgreement, NewmarkWithTheLumpedMassFollowsTheExplicitSolver) {
+  auto history = [](fe::TrackSolver& s) {
+    s.reset();
+    std::vector<double> uz;
+    const fe::RailLoad load{0, 5.0, 0, -kQ, 0};
+    for (int k = 0; k < 500; ++k) {  // 5 ms
+      s.set_loads({&load, 1});
+      s.advance((k + 1) * kDt);
+      uz.push_back(s.sample(0, 5.0).uz_m);
+    }
+    return uz;
+  };
+  fe::TrackSolverSettings ts;
+  ts.integrator = fe::Integrator::explicit_lumped;
+  const std::vector<double> ex = history(*fe::make_track_solver(system(), ts));
+  ts.integrator = fe::Integrator::newmark;
+  ts.newmark.dt_s = 1e-6;
+  const std::vector<double> consistent = history(*fe::make_track_solver(system(), ts));
+  ts.newmark.lumped_mass = true;
+  auto lumped_solver = fe::make_track_solver(system(), ts);
+  EXPECT_EQ("lumped", lumped_solver->report().value("mass", ""));
+  const std::vector<double> lumped = history(*lumped_solver);
+  double peak = 0, d_consistent = 0, d_lumped = 0;
+  for (std::size_t k = 0; k < ex.size(); ++k) {
+    peak = std::max(peak, std::abs(ex[k]));
+    d_consistent = std::max(d_consistent, std::abs(consistent[k] - ex[k]));
+    d_lumped = std::max(d_lumped, std::abs(lumped[k] - ex[k]));
+  }
+  std::printf("sudden load, 5 ms: peak %.6g m; largest difference to explicit: Newmark "
+              "consistent %.3g m, lumped %.3g m\n", peak, d_consistent, d_lumped);
+  // Measured: peak 0.808 mm; consistent 9.28e-7 m, lumped 2.08e-7 m (0.22 of it, and 2.01e-7 at
+  // 0.25 µs: what is left is not Newmark's step but the two solvers' other differences, e.g.
+  // the explicit one's massless dofs condensed and its load held over the first step). 0.3
+  // fails if the lumped option integrated the consistent M (ratio 1).
+  EXPECT_GT(peak, 0.5e-3);
+  EXPECT_LT(d_lumped, 0.3 * d_consistent);
+}
