@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <string>
 #include <map>
 #include <vector>
 
@@ -92,6 +94,23 @@ TEST(CreepRelaxation, RemovesTheLateralChatterOfTheStaggeredCouplingAtLowSpeed) 
     EXPECT_NEAR(relaxed.at(w).mean(relaxed.at(w).Y_N), reference.at(w).mean(reference.at(w).Y_N),
                 60.0)
         << w;
+  }
+}
+
+// A relaxation length beyond 0.1 m (a patch is millimetres long; 0.1 m would delay the creep
+// forces by a tenth of a wheel turn) or below 0 is refused, naming the key, the value and the
+// range, before anything is written.
+TEST(CreepRelaxation, ALengthOutOfRangeIsAClearError) {
+  TempDir dir("creep_relax_bad");
+  for (const char* value : {"0.5", "-0.001"}) {
+    const auto out = dir.path / (std::string("v") + value);
+    const auto r = run_vtisim("run " VTI_SOURCE_DIR "/scenarios/vehicle_tangent_fe.yaml --quiet"
+                              " --set end_time_s=0.0001 --set contact.creep_relaxation_length_m=" +
+                              std::string(value) + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 1) << value;
+    EXPECT_NE(r.err.find("contact.creep_relaxation_length_m"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(value), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out / "report.json")) << value;
   }
 }
 
