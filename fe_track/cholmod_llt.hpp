@@ -4,7 +4,8 @@
 // workspace at every call; for a track of 20k dofs those are blocks above malloc's mmap
 // threshold, so each solve also paid fresh pages (page faults, zeroing). The implicit
 // integrators solve once or twice per coupling step with a factor kept for the whole run;
-// cholmod_solve2 keeps the solution and workspace between calls (CHOLMOD user guide, "cholmod_solve2").
+// cholmod_solve2 keeps the solution and workspace between calls (CHOLMOD user guide,
+// "cholmod_solve2").
 #pragma once
 
 #include <Eigen/CholmodSupport>

@@ -208,7 +208,8 @@ int IdaReducedLinearSolver::solve(const double* b, double* x) {
   // (checked at construction), so its b_x, a placeholder row's, enters nothing.
   double* rhs = rhs_.data();
   for (int i = 0; i < n; ++i)
-    rhs[i] = (spring_only_[i] ? bx[i] : bv[i]) + rows_.damping_row(i, bx) + cj * rows_.mass_row(i, bx);
+    rhs[i] = (spring_only_[i] ? bx[i] : bv[i]) + rows_.damping_row(i, bx) +
+             cj * rows_.mass_row(i, bx);
   for (std::size_t k = 0; k < gaps_.size(); ++k) {
     if (!closed_[k]) continue;
     const int d = gaps_[k].dof;

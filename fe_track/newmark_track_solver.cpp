@@ -105,7 +105,8 @@ void NewmarkTrackSolver::set_displacement(const Eigen::VectorXd& x_full) {
 
 void NewmarkTrackSolver::solve(CholmodLLT& factor, const Eigen::VectorXd& rhs) {
   if (!factor.solve_into(rhs.data(), x_new_.data()))
-    throw SolverFailure(fmt::format("Newmark solver: CHOLMOD could not solve at t = {:.6g} s (out of memory)", t_));
+    throw SolverFailure(
+        fmt::format("Newmark solver: CHOLMOD could not solve at t = {:.6g} s (out of memory)", t_));
 }
 
 void NewmarkTrackSolver::step() {

@@ -89,7 +89,7 @@ TEST(SerialVectorOps, ScaleConstAbsInvProdAddConst) {
 
 // The norms sum in four partial sums: against the library's index-order sum within the bound
 // of recursive summation, |error| ≤ (n − 1)·u·Σ|terms| (Higham 2002, eq. 4.4), u = 2^-53 — a
-// rounding-level difference; a dropped, doubled or mis-weighted term (≥ 1e-6 of the sum here)
+// rounding-level difference; a dropped, doubled or mis-weighted term (≥ 1e-6 of the sum)
 // is far outside it.
 TEST(SerialVectorOps, NormsWithinTheSummationBound) {
   Vectors v(3);
