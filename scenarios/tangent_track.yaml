@@ -34,6 +34,9 @@ solver:
                               # 1e-6 of Newmark, about 2x the cost; docs/PHYSICS.md 1.2)
     linear_solver: cholmod_reduced  # Newton system as K + c_j C + c_j^2 M by CHOLMOD (default)
                               # | klu: the 2n x 2n Newton matrix by KLU, as in the paper
+    mass: consistent          # the implicit track's M: consistent (default) | lumped (Newmark only:
+                              # the explicit solver's diagonal, to tell the mass matrix's share of
+                              # a difference between the approaches; docs/PHYSICS.md 1.2)
 output:
   dt_s: 1.0e-4                # time between rows of wheels.csv (or every_n_steps: N)
 # --- track: the generated FE track (fe_track/track_params.hpp; values docs/PHYSICS.md section 2).

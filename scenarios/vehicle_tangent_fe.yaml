@@ -39,6 +39,8 @@ solver:
     method: ida            # ida (IDA, as in the paper) | newmark (CHOLMOD, one factor)
     linear_solver: cholmod_reduced  # IDA's Newton system by CHOLMOD on K + c_j C + c_j^2 M
                            # (default) | klu (the 2n x 2n Newton matrix, as in the paper)
+    mass: consistent       # consistent (default) | lumped: Newmark with the explicit solver's
+                           # diagonal mass (docs/PHYSICS.md 1.2)
     rtol: 1.0e-4           # IDA
     atol_m: 1.0e-8         # IDA
     ida_step: coupling     # IDA: step held at coupling.dt_s where its error test allows
