@@ -484,8 +484,7 @@ int run_vehicle_on_fe_track(const Scenario& s, const RunOptions& options) {
     // Both children read every key; here only check the scenario fully before starting them.
     make_vehicle_side(s);
     load_track_model(s);
-    read_explicit_settings(s);
-    read_implicit_settings(s);
+    read_track_solver_settings(s, c.implicit_integrator);  // the track process's solver keys
     s.check_all_keys_used();
     return run_standard_over_dds(s, c, options);
   }
