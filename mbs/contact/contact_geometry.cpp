@@ -29,6 +29,11 @@ void index_blocks(WheelSamples& w) {
     for (std::size_t j = b * WheelSamples::kBlock; j < std::min(n, (b + 1) * WheelSamples::kBlock); ++j)
       w.block_max_abs_slope[b] = std::max(w.block_max_abs_slope[b], std::abs(w.slope[j]));
   }
+  std::vector<double> minus_h_min(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) minus_h_min[b] = -w.block_h_min_m[b];
+  w.h_max_over_blocks = RangeMaxTable(w.block_h_max_m);
+  w.minus_h_min_over_blocks = RangeMaxTable(minus_h_min);
+  w.abs_slope_over_blocks = RangeMaxTable(w.block_max_abs_slope);
 }
 }  // namespace
 
@@ -101,6 +106,8 @@ RailShape sample_rail_shape(const Profile& profile, double cant_rad, double step
   g.block_max_z_m.assign((g.z_m.size() + RailShape::kBlock - 1) / RailShape::kBlock, -INFINITY);
   for (std::size_t i = 0; i < g.z_m.size(); ++i)
     g.block_max_z_m[i / RailShape::kBlock] = std::max(g.block_max_z_m[i / RailShape::kBlock], g.z_m[i]);
+  g.max_z_over_blocks = RangeMaxTable(g.block_max_z_m);
+  g.max_z_over_points = RangeMaxTable(g.z_m);
   return g;
 }
 

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "mbs/contact/range_max_table.hpp"
 #include "mbs/contact/wheelset_contact.hpp"
 
 namespace vti::mbs {
@@ -33,6 +34,8 @@ struct WheelSamples {
   // by a whole flange height under yaw and no block would be skipped (the flange and S&C cases
   // searched every sample).
   std::vector<double> block_max_abs_slope;
+  // The same three over any range of blocks in O(1) (the lowest h as the largest -h).
+  RangeMaxTable h_max_over_blocks, minus_h_min_over_blocks, abs_slope_over_blocks;
 };
 WheelSamples sample_wheel(const WheelsetContactSetup& setup);
 
@@ -51,6 +54,8 @@ struct RailShape {
   // an upper bound of the rail over any lateral interval (contact_region_search.hpp).
   static constexpr std::size_t kBlock = 8;
   std::vector<double> block_max_z_m;
+  RangeMaxTable max_z_over_blocks;  // the highest over any range of blocks in O(1)
+  RangeMaxTable max_z_over_points;  // and over any range of grid points (the warm start's bound)
   double cant_rad = 0;                // total turn of the profile: cant + search rotation
   double search_rotation_rad = 0;     // 0 for running rails, π/2 for check rails
 };

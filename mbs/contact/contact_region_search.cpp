@@ -80,8 +80,13 @@ struct BlockBoundPose {
   }
 };
 
-// The same over the blocks [b0, b1] together (the standard search's coarse scan).
-double block_range_bound(const WheelOnRail& m, const BlockBoundPose& p, std::size_t b0, std::size_t b1) {
+// The same over the blocks [b0, b1] together (the standard search's coarse scan). rail_points:
+// the rail's highest point over the grid points the interval covers, not over their blocks of
+// RailShape::kBlock points (tighter by up to a block's rise, 0.1 mm on the tread's slopes; the
+// warm start's proof, which then clears blocks 3 mm from a patch; the scans keep the block bound
+// and so their choice of samples).
+double block_range_bound(const WheelOnRail& m, const BlockBoundPose& p, std::size_t b0, std::size_t b1,
+                         bool rail_points = false) {
   constexpr double kRounding = 1e-9;  // m: far above the few 1e-16 m of rounding in the map
   const WheelSamples& w = *m.wheel;
   const RailGrid& g = *m.rail;
@@ -90,10 +95,10 @@ double block_range_bound(const WheelOnRail& m, const BlockBoundPose& p, std::siz
   const double A = p.A, B = p.B;
   const double e0 = w.e_m[first] * m.cy, e1 = w.e_m[last_j] * m.cy;  // e0 <= e1
   double h0 = w.block_h_min_m[b0], h1 = w.block_h_max_m[b0], max_slope = w.block_max_abs_slope[b0];
-  for (std::size_t b = b0 + 1; b <= b1; ++b) {
-    h0 = std::min(h0, w.block_h_min_m[b]);
-    h1 = std::max(h1, w.block_h_max_m[b]);
-    max_slope = std::max(max_slope, w.block_max_abs_slope[b]);
+  if (b1 > b0) {  // the extremes over the blocks, from the tables (the same values as a loop)
+    h0 = -w.minus_h_min_over_blocks.max(b0, b1);
+    h1 = w.h_max_over_blocks.max(b0, b1);
+    max_slope = w.abs_slope_over_blocks.max(b0, b1);
   }
   // The silhouette shift of this block's samples: sin θ = dh/de tan ψ (clamped as in the map) is
   // at most its largest slope times tan ψ, the radius at most its largest |h|.
@@ -111,13 +116,23 @@ double block_range_bound(const WheelOnRail& m, const BlockBoundPose& p, std::siz
   // Grid points [k_lo, k_hi] carry every interpolated height over the interval.
   const auto k_lo = static_cast<std::size_t>(std::max(0.0, std::floor(u_lo)));
   const auto k_hi = static_cast<std::size_t>(std::min<double>(m.last, std::floor(u_hi) + 1));
-  const auto& top = g.shape->block_max_z_m;
-  double z_rail = -std::numeric_limits<double>::infinity();
-  for (std::size_t rb = k_lo / RailShape::kBlock; rb <= k_hi / RailShape::kBlock; ++rb) z_rail = std::max(z_rail, top[rb]);
+  const double z_rail = rail_points ? g.shape->max_z_over_points.max(k_lo, k_hi)
+                                    : g.shape->max_z_over_blocks.max(k_lo / RailShape::kBlock, k_hi / RailShape::kBlock);
   return g.origin_z_m + z_rail - z_lo + kRounding;
 }
 
 double block_bound(const WheelOnRail& m, const BlockBoundPose& p, std::size_t b) { return block_range_bound(m, p, b, b); }
+
+// True when the bound proves every sample of blocks [b0, b1] clear of the rail: the bound of the
+// whole range, else of its two halves, down to single blocks (a range's bound is never below the
+// bound of a part of it: its intervals contain the part's). Stops at the first block it cannot clear.
+bool blocks_clear(const WheelOnRail& m, const BlockBoundPose& p, std::size_t b0, std::size_t b1) {
+  if (b0 > b1) return true;
+  if (block_range_bound(m, p, b0, b1, true) <= 0) return true;  // NaN: not proven
+  if (b0 == b1) return false;
+  const std::size_t mid = b0 + (b1 - b0) / 2;
+  return blocks_clear(m, p, b0, mid) && blocks_clear(m, p, mid + 1, b1);
+}
 
 // The samples interpenetration() keeps from a to b (both included): a run of samples farther
 // than kFarGap_m from the rail by its two ends only.
@@ -247,11 +262,9 @@ void find_contact_regions(const WheelSamples& wheel, const RailGrid& rail, const
   }
 }
 
-void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& rail, const SidePose& pose,
-                                    double merge_gap_m, int strips_per_patch, ContactRegions& out) {
-  if (rail.search_rotation_rad != 0 || wheel.block_h_min_m.empty() || rail.shape->block_max_z_m.empty() ||
-      wheel.e_m.size() < 2 || strips_per_patch < 1)
-    return find_contact_regions(wheel, rail, pose, merge_gap_m, out);
+namespace {
+void resampled_search(const WheelSamples& wheel, const RailGrid& rail, const SidePose& pose, double merge_gap_m,
+                      int strips_per_patch, ContactRegions& out, const SearchWindow* warm, WarmStartUse* use) {
   out.samples.clear();
   out.regions.clear();
   out.deepest_m = std::numeric_limits<double>::quiet_NaN();
@@ -270,7 +283,26 @@ void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& r
   GapSample q;
   std::size_t span = std::numeric_limits<std::size_t>::max();
   bool span_clear = false;
-  for (std::size_t j = (map.j_begin + stride - 1) / stride * stride; j < map.j_end; j += stride) {
+  // The warm start's window (contact_region_search.hpp, SearchWindow): the coarse scan over the
+  // window's samples alone, if the blocks outside it and its two outer blocks on each side are
+  // clear (none needed on a side where the window reaches the end of the wheel over the rail).
+  std::size_t scan_begin = map.j_begin, scan_end = map.j_end;
+  if (warm && warm->valid && warm->clear && map.j_end > map.j_begin &&
+      blocks_clear(map, bound_pose, map.j_begin / WheelSamples::kBlock, (map.j_end - 1) / WheelSamples::kBlock)) {
+    if (use) use->windowed = true;  // no sample can touch: what the full scan finds, no region
+    return;
+  }
+  if (warm && warm->valid && !warm->clear && map.j_end > map.j_begin) {
+    const std::size_t first_block = map.j_begin / WheelSamples::kBlock, last_block = (map.j_end - 1) / WheelSamples::kBlock;
+    const std::size_t lo = std::max(warm->block_lo, first_block), hi = std::min(warm->block_hi, last_block);
+    if (lo <= hi && (lo == first_block || blocks_clear(map, bound_pose, first_block, std::min(lo + 1, last_block))) &&
+        (hi == last_block || blocks_clear(map, bound_pose, std::max(hi, first_block + 1) - 1, last_block))) {
+      scan_begin = std::max(map.j_begin, lo * WheelSamples::kBlock);
+      scan_end = std::min(map.j_end, (hi + 1) * WheelSamples::kBlock);
+      if (use) use->windowed = true;
+    }
+  }
+  for (std::size_t j = (scan_begin + stride - 1) / stride * stride; j < scan_end; j += stride) {
     if (j / kSpan != span) {
       span = j / kSpan;
       const std::size_t b0 = span * kSpanBlocks, b1 = std::min(blocks - 1, b0 + kSpanBlocks - 1);
@@ -278,7 +310,10 @@ void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& r
     }
     if (span_clear) continue;
     if (!map.sample(j, q)) continue;
-    if (std::isnan(q.d_m)) return find_contact_regions_reference(wheel, rail, pose, merge_gap_m, out);
+    if (std::isnan(q.d_m)) {
+      if (use) use->windowed = false;
+      return find_contact_regions_reference(wheel, rail, pose, merge_gap_m, out);
+    }
     coarse.push_back(q);
   }
 
@@ -397,6 +432,44 @@ void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& r
     out.regions.push_back({at, j0, j1, out.samples.size()});
     r = n;
   }
+}
+
+}  // namespace
+
+void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& rail, const SidePose& pose,
+                                    double merge_gap_m, int strips_per_patch, ContactRegions& out,
+                                    const SearchWindow* warm, SearchWindow* next, WarmStartUse* use) {
+  if (use) use->windowed = false;
+  if (next) next->valid = false;
+  if (rail.search_rotation_rad != 0 || wheel.block_h_min_m.empty() || rail.shape->block_max_z_m.empty() ||
+      wheel.e_m.size() < 2 || strips_per_patch < 1)
+    return find_contact_regions(wheel, rail, pose, merge_gap_m, out);
+  WarmStartUse used;
+  resampled_search(wheel, rail, pose, merge_gap_m, strips_per_patch, out, warm, &used);
+  if (use) *use = used;
+  if (!next) return;
+  if (used.windowed) {  // still proven: kept until it is not
+    *next = *warm;
+    return;
+  }
+  // A new window: the blocks the bound cannot show kWarmClearance_m clear of the rail, from the
+  // first to the last, and two blocks more on either side (which the next call proves clear).
+  const WheelOnRail map(wheel, rail, pose);
+  if (!(map.j_end > map.j_begin)) return;
+  const BlockBoundPose bound_pose(map);
+  const std::size_t first_block = map.j_begin / WheelSamples::kBlock, last_block = (map.j_end - 1) / WheelSamples::kBlock;
+  bool any = false;
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t b = first_block; b <= last_block; ++b) {
+    if (block_range_bound(map, bound_pose, b, b, true) <= -kWarmClearance_m) continue;
+    if (!any) lo = b;
+    hi = b, any = true;
+  }
+  next->valid = true;
+  next->clear = !any;
+  if (!any) return;
+  next->block_lo = lo > first_block + kWarmMarginBlocks ? lo - kWarmMarginBlocks : first_block;
+  next->block_hi = std::min(last_block, hi + kWarmMarginBlocks);
 }
 
 }  // namespace vti::mbs

@@ -58,7 +58,37 @@ void find_contact_regions(const WheelSamples& wheel, const RailGrid& rail, const
 // root against 60E1's gauge corner, curvatures ~70 1/m each, on a 70° flank: times
 // (1 + tan²70°)^3/2), so d rises at most 0.2 mm above a coarse sample within 0.4 mm of it.
 constexpr double kCoarseStep_m = 0.8e-3, kNarrowReach_m = 1e-3;
+//
+// Warm start (docs/PHYSICS.md §4, "Warm start"): in a time loop the patches move by micrometres
+// per call, so the coarse scan can be limited to a window of wheel blocks [block_lo, block_hi]
+// set by an earlier call. The window is only a hint: it is used when the block bound proves every
+// wheel sample in the blocks outside it, and in its two outermost blocks on either side, clear
+// of the rail (block_range_bound over halved block ranges down to single blocks, with the rail's
+// highest grid point over the interval). Then nothing outside can be in contact, and every
+// coarse or fine sample either scan looks at near the window's edge is clear in both (a coarse
+// sample's fine search reaches less than one block, as the stride is at most kBlock), so the
+// regions are the full scan's, sample for sample and bit for bit. Otherwise (no window yet, a
+// patch coming up outside it, a jump, another rail) the full scan runs, and `next` receives a
+// new window: from the first to the last block the bound cannot show kWarmClearance_m clear,
+// kWarmMarginBlocks more on either side (or, when every block is that clear, a window that
+// asks the next call to prove the whole wheel clear: no region, no scan). A window that was
+// used is passed on unchanged.
+struct SearchWindow {
+  bool valid = false;
+  // clear: no block was within kWarmClearance_m of the rail (a wheel off this rail): the next
+  // call proves the whole wheel clear and returns no region without scanning.
+  bool clear = false;
+  std::size_t block_lo = 0, block_hi = 0;
+};
+// 20 µm: blocks that close can touch after a few steps; 2 blocks: the two the next call proves.
+constexpr double kWarmClearance_m = 20e-6;
+constexpr std::size_t kWarmMarginBlocks = 2;
+struct WarmStartUse {
+  bool windowed = false;  // the window was proven and used (else the full scan ran)
+};
 void find_contact_regions_resampled(const WheelSamples& wheel, const RailGrid& rail, const SidePose& pose,
-                                    double merge_gap_m, int strips_per_patch, ContactRegions& out);
+                                    double merge_gap_m, int strips_per_patch, ContactRegions& out,
+                                    const SearchWindow* warm = nullptr, SearchWindow* next = nullptr,
+                                    WarmStartUse* use = nullptr);
 
 }  // namespace vti::mbs

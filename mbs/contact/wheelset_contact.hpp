@@ -170,6 +170,11 @@ struct WheelsetContactSetup {
   // (docs/PHYSICS.md §4, "Several patches"); 0 keeps every region apart.
   double patch_merge_gap_m = 2e-3;
   int exact_elements = 24;        // exact methods: elements per direction of the potential area
+  // Standard resolution, semi-Hertz: start each wheel's search on each rail from the window
+  // around the regions the last call on this thread found there, when the bound proves the rest
+  // of the wheel clear (contact_region_search.hpp, SearchWindow; docs/PHYSICS.md §4, "Warm
+  // start"). Same regions, bit for bit, as without; false: the full scan every call.
+  bool warm_start = true;
 };
 
 class WheelsetContactModel {
@@ -219,6 +224,10 @@ class WheelsetContactModel {
   double rest_axle_height_m() const;
   // How many rail profiles the per-call evaluate() has sampled so far (cache misses).
   std::uint64_t rail_samplings() const;
+  // How many searches (one wheel on one rail) have run in the warm start's window so far, and
+  // how many have scanned the whole wheel (setup.warm_start; standard resolution, semi-Hertz).
+  std::uint64_t windowed_searches() const;
+  std::uint64_t full_searches() const;
 
  private:
   struct Impl;

@@ -1,6 +1,7 @@
 // WheelsetContactModel (wheelset_contact.hpp): contact search, normal and tangential problem
 // for both wheels of a wheelset, every rail of each side.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -28,6 +29,18 @@ struct WheelsetContactModel::Impl {
   std::array<std::vector<RailGrid>, 2> rails;  // setup.rails, sampled once
   double rest_axle_height = 0;
   double E_star = 0;
+  // Identifies this model's entries in the threads' warm-start windows (never reused, unlike
+  // the address).
+  std::uint64_t serial = next_serial();
+  static std::uint64_t next_serial() {
+    static std::atomic<std::uint64_t> counter{0};
+    return ++counter;
+  }
+  // The search window for the next call on this thread of (this model, side, rail): each thread
+  // keeps its own, so a model shared between threads needs no lock. A few dozen entries (every
+  // rail of every side of the models a thread evaluates), the oldest overwritten first.
+  SearchWindow* warm_window(Side side, std::size_t rail) const;
+  mutable std::atomic<std::uint64_t> windowed_searches{0}, full_searches{0};
 
   // Sampled rail shapes of the rails given per call (S&C), keyed by the profile's points and
   // the cant: a profile met before (plain rail, or the same slice position) is not sampled
@@ -183,6 +196,24 @@ void WheelsetContactModel::Impl::place_rails(Side side, std::span<const RailPlac
   }
 }
 
+SearchWindow* WheelsetContactModel::Impl::warm_window(Side side, std::size_t rail) const {
+  struct Entry {
+    std::uint64_t serial = 0;
+    int side = 0;
+    std::size_t rail = 0;
+    SearchWindow window;
+  };
+  constexpr std::size_t kEntries = 64;
+  thread_local std::array<Entry, kEntries> entries;
+  thread_local std::size_t next_slot = 0;
+  for (auto& e : entries)
+    if (e.serial == serial && e.side == static_cast<int>(side) && e.rail == rail) return &e.window;
+  Entry& e = entries[next_slot];
+  next_slot = (next_slot + 1) % kEntries;
+  e = Entry{serial, static_cast<int>(side), rail, SearchWindow{}};
+  return &e.window;
+}
+
 WheelsetContactModel::~WheelsetContactModel() = default;
 WheelsetContactModel::WheelsetContactModel(WheelsetContactModel&&) noexcept = default;
 WheelsetContactModel& WheelsetContactModel::operator=(WheelsetContactModel&&) noexcept = default;
@@ -217,7 +248,17 @@ WheelsetContactModel::Impl::SideResult WheelsetContactModel::Impl::evaluate_side
       find_contact_regions_reference(surface, grids[r], pose, setup.patch_merge_gap_m, regions);
       out.max_vertical_penetration = std::max(out.max_vertical_penetration, regions.deepest_m);
     } else if (setup.resolution == ContactResolution::standard && setup.normal == NormalMethod::semi_hertz) {
-      find_contact_regions_resampled(surface, grids[r], pose, setup.patch_merge_gap_m, setup.strips_per_patch, regions);
+      if (setup.warm_start) {
+        SearchWindow* window = warm_window(side, r);
+        const SearchWindow last = *window;
+        WarmStartUse use;
+        find_contact_regions_resampled(surface, grids[r], pose, setup.patch_merge_gap_m, setup.strips_per_patch,
+                                       regions, &last, window, &use);
+        (use.windowed ? windowed_searches : full_searches).fetch_add(1, std::memory_order_relaxed);
+      } else {
+        find_contact_regions_resampled(surface, grids[r], pose, setup.patch_merge_gap_m, setup.strips_per_patch,
+                                       regions);
+      }
     } else {
       find_contact_regions(surface, grids[r], pose, setup.patch_merge_gap_m, regions);
     }
@@ -614,5 +655,10 @@ std::uint64_t WheelsetContactModel::rail_samplings() const {
   std::lock_guard lock(impl_->cache_mutex);
   return impl_->cache_misses;
 }
+
+std::uint64_t WheelsetContactModel::windowed_searches() const {
+  return impl_->windowed_searches.load(std::memory_order_relaxed);
+}
+std::uint64_t WheelsetContactModel::full_searches() const { return impl_->full_searches.load(std::memory_order_relaxed); }
 
 }  // namespace vti::mbs

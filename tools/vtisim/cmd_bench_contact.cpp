@@ -51,7 +51,8 @@ ContactResolution resolution_of(const std::string& r) {
   return r == "fine" ? ContactResolution::fine : ContactResolution::standard;
 }
 
-WheelsetContactModel make_model(NormalMethod n, TangentialMethod t, ContactResolution resolution) {
+WheelsetContactModel make_model(NormalMethod n, TangentialMethod t, ContactResolution resolution,
+                                bool warm_start = false) {
   WheelsetContactSetup s;
   s.wheel_profile = s1002_wheel_profile();
   const Profile rail = rail_60e1_profile();
@@ -59,6 +60,7 @@ WheelsetContactModel make_model(NormalMethod n, TangentialMethod t, ContactResol
   s.normal = n;
   s.tangential = t;
   s.resolution = resolution;
+  s.warm_start = warm_start;
   return WheelsetContactModel(std::move(s));
 }
 
@@ -124,6 +126,48 @@ int run_bench(const BenchArgs& a) {
                               {"cpu_time_per_wheel_us", cpu_us_per_wheel}});
     }
   }
+  // Warm start (docs/PHYSICS.md §4): the rows above are cold (every call scans the whole wheel,
+  // setup.warm_start off). Here as in a time loop: semi-Hertz + FastSim, the wheelset moving
+  // 2 µm across per call (sweeping ±0.1 mm about the position) with the warm start on, and the
+  // same moving calls with it off (the cold cost of the same calls).
+  out["warm_cases"] = nlohmann::json::array();
+  fmt::print("\nwarm start, wheelset moving 2 um per call (semi-hertz + fastsim)\n{:<30} {:>10} {:>12} {:>10} {:>10} {:>9}\n",
+             "position", "warm start", "evaluations", "us/wheel", "cpu us", "windowed");
+  for (const auto& p : positions) {
+    for (const bool warm : {false, true}) {
+      const auto model = make_model(NormalMethod::semi_hertz, TangentialMethod::fastsim_strip,
+                                    resolution_of(a.resolution), warm);
+      auto k = loaded_position(model, p.y, 50e3);
+      const double y0 = k.y_m;
+      const auto w0 = model.windowed_searches(), f0 = model.full_searches();
+      long n = 0;
+      const auto t0 = std::chrono::steady_clock::now();
+      const double c0 = thread_cpu_seconds();
+      double elapsed = 0;
+      do {
+        for (int i = 0; i < 100; ++i, ++n) {
+          const long phase = n % 100;  // 0 .. 0.1 mm and back in 2 µm steps
+          k.y_m = y0 + 2e-6 * (phase < 50 ? phase : 100 - phase);
+          checksum += model.evaluate(k, {}).force_on_wheelset_N.z();
+        }
+        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      } while (elapsed < a.seconds);
+      const double us = elapsed / (2.0 * n) * 1e6, cpu_us = (thread_cpu_seconds() - c0) / (2.0 * n) * 1e6;
+      const auto windowed = model.windowed_searches() - w0, full = model.full_searches() - f0;
+      const double share = windowed + full > 0 ? double(windowed) / double(windowed + full) : 0.0;
+      fmt::print("{:<30} {:>10} {:>12} {:>10.2f} {:>10.2f} {:>8.1f}%\n", p.name, warm ? "on" : "off", 2 * n, us,
+                 cpu_us, 100 * share);
+      out["warm_cases"].push_back({{"position", p.name},
+                                   {"warm_start", warm},
+                                   {"step_um", 2.0},
+                                   {"wheel_evaluations", 2 * n},
+                                   {"windowed_share", share},
+                                   {"seconds", elapsed},
+                                   {"time_per_wheel_us", us},
+                                   {"cpu_time_per_wheel_us", cpu_us}});
+    }
+  }
+
   // S&C: the rails given per call (WheelsetContactModel::evaluate with rails), semi-Hertz +
   // FastSim. Left wheel on two rails: the stock rail (60E1, constant: sampled once, then found in
   // the model's cache) and a switch rail whose profile varies along s (slices of 60E1 lowered
