@@ -134,6 +134,27 @@ bool blocks_clear(const WheelOnRail& m, const BlockBoundPose& p, std::size_t b0,
   return blocks_clear(m, p, b0, mid) && blocks_clear(m, p, mid + 1, b1);
 }
 
+// The same for the blocks from `edge` outwards to `end` (either way), in chunks that double in
+// width away from the edge: next to a patch a wide range's bound fails where a narrow one
+// holds, far from it a wide one holds; ~2 log2(n) bounds instead of halving from the whole range.
+bool blocks_clear_outwards(const WheelOnRail& m, const BlockBoundPose& p, std::size_t edge, std::size_t end) {
+  std::size_t width = 2;
+  if (end <= edge) {  // downwards: [end, edge]
+    for (std::size_t hi = edge;; width *= 2) {
+      const std::size_t lo = hi + 1 - end > width ? hi + 1 - width : end;
+      if (!blocks_clear(m, p, lo, hi)) return false;
+      if (lo == end) return true;
+      hi = lo - 1;
+    }
+  }
+  for (std::size_t lo = edge;; width *= 2) {  // upwards: [edge, end]
+    const std::size_t hi = end + 1 - lo > width ? lo + width - 1 : end;
+    if (!blocks_clear(m, p, lo, hi)) return false;
+    if (hi == end) return true;
+    lo = hi + 1;
+  }
+}
+
 // The samples interpenetration() keeps from a to b (both included): a run of samples farther
 // than kFarGap_m from the rail by its two ends only.
 void kept_between(const WheelOnRail& map, const GapSample& a, const GapSample& b, std::vector<GapSample>& between) {
@@ -295,8 +316,9 @@ void resampled_search(const WheelSamples& wheel, const RailGrid& rail, const Sid
   if (warm && warm->valid && !warm->clear && map.j_end > map.j_begin) {
     const std::size_t first_block = map.j_begin / WheelSamples::kBlock, last_block = (map.j_end - 1) / WheelSamples::kBlock;
     const std::size_t lo = std::max(warm->block_lo, first_block), hi = std::min(warm->block_hi, last_block);
-    if (lo <= hi && (lo == first_block || blocks_clear(map, bound_pose, first_block, std::min(lo + 1, last_block))) &&
-        (hi == last_block || blocks_clear(map, bound_pose, std::max(hi, first_block + 1) - 1, last_block))) {
+    if (lo <= hi &&
+        (lo == first_block || blocks_clear_outwards(map, bound_pose, std::min(lo + 1, last_block), first_block)) &&
+        (hi == last_block || blocks_clear_outwards(map, bound_pose, std::max(hi, first_block + 1) - 1, last_block))) {
       scan_begin = std::max(map.j_begin, lo * WheelSamples::kBlock);
       scan_end = std::min(map.j_end, (hi + 1) * WheelSamples::kBlock);
       if (use) use->windowed = true;
