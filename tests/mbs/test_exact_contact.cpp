@@ -109,7 +109,8 @@ TEST(ExactTangential, LinearTheoryCoefficientsAtSmallCreepage) {
     std::printf("a/b %.1f: C11 %.3f (Kalker %.3f)  C22 %.3f (%.3f)  C23 %.3f (%.3f)\n", ratio, c11, k.c11, c22,
                 k.c22, c23, k.c23);
     // 24 x 24 elements over 1.02 times the ellipse. Measured: C11 +0.1 ... +0.6 %, C22 +0.4 ...
-    // +1.5 %, C23 -2.6 ... -4.0 % (a/b = 0.3, 1, 3); the bounds catch a wrong kernel term
+    // +1.5 %, C23 -3.6 ... -4.0 % (a/b = 0.3, 1, 3; -1.7 ... -2.6 % at 40 x 40 elements,
+    // docs/PHYSICS.md 4: a discretisation error); the bounds catch a wrong kernel term
     // (ν x²/r³ alone moves C11 by 10 %) or a one-element shift in the rolling difference.
     EXPECT_NEAR(c11 / k.c11, 1, 0.015) << ratio;
     EXPECT_NEAR(c22 / k.c22, 1, 0.025) << ratio;
