@@ -82,6 +82,26 @@ WheelsetKinematics loaded_position(const WheelsetContactModel& m, double y, doub
   return k;
 }
 
+// Whole-wheelset evaluations (two wheels each) in batches of 100 until `seconds` of wall time
+// have passed: `evaluate(n)` makes evaluation n (0, 1, ...). Wall and thread CPU per wheel.
+struct WheelTiming {
+  long evaluations = 0;  // wheelset evaluations
+  double seconds = 0, us_per_wheel = 0, cpu_us_per_wheel = 0;
+};
+template <class Evaluate>
+WheelTiming time_wheelset_evaluations(double seconds, Evaluate&& evaluate) {
+  WheelTiming t;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = thread_cpu_seconds();
+  do {
+    for (int i = 0; i < 100; ++i, ++t.evaluations) evaluate(t.evaluations);
+    t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  } while (t.seconds < seconds);
+  t.us_per_wheel = t.seconds / (2.0 * t.evaluations) * 1e6;
+  t.cpu_us_per_wheel = (thread_cpu_seconds() - c0) / (2.0 * t.evaluations) * 1e6;
+  return t;
+}
+
 int run_bench(const BenchArgs& a) {
   if (!(a.seconds > 0)) throw std::invalid_argument("--seconds must be positive");
   struct Case { const char* normal; const char* tangential; NormalMethod n; TangentialMethod t; };
@@ -101,17 +121,11 @@ int run_bench(const BenchArgs& a) {
     for (const auto& p : positions) {
       const auto k = loaded_position(model, p.y, 50e3);
       const auto probe = model.evaluate(k, {});
-      // Timing: whole-wheelset evaluations (two wheels) until `seconds` have passed.
-      long n = 0;
-      const auto t0 = std::chrono::steady_clock::now();
-      const double c0 = thread_cpu_seconds();
-      double elapsed = 0;
-      do {
-        for (int i = 0; i < 100; ++i, ++n) checksum += model.evaluate(k, {}).force_on_wheelset_N.z();
-        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      } while (elapsed < a.seconds);
-      const double us_per_wheel = elapsed / (2.0 * n) * 1e6;
-      const double cpu_us_per_wheel = (thread_cpu_seconds() - c0) / (2.0 * n) * 1e6;
+      const WheelTiming t = time_wheelset_evaluations(
+          a.seconds, [&](long) { checksum += model.evaluate(k, {}).force_on_wheelset_N.z(); });
+      const long n = t.evaluations;
+      const double elapsed = t.seconds, us_per_wheel = t.us_per_wheel;
+      const double cpu_us_per_wheel = t.cpu_us_per_wheel;
       fmt::print("{:<11} {:<11} {:<18} {:>8} {:>12} {:>10.2f} {:>10.2f}\n", c.normal, c.tangential, p.name,
                  probe.wheel[0].patches.size(), 2 * n, us_per_wheel, cpu_us_per_wheel);
       out["cases"].push_back({{"normal", c.normal},
@@ -140,19 +154,13 @@ int run_bench(const BenchArgs& a) {
       auto k = loaded_position(model, p.y, 50e3);
       const double y0 = k.y_m;
       const auto w0 = model.windowed_searches(), f0 = model.full_searches();
-      long n = 0;
-      const auto t0 = std::chrono::steady_clock::now();
-      const double c0 = thread_cpu_seconds();
-      double elapsed = 0;
-      do {
-        for (int i = 0; i < 100; ++i, ++n) {
-          const long phase = n % 100;  // 0 .. 0.1 mm and back in 2 µm steps
-          k.y_m = y0 + 2e-6 * (phase < 50 ? phase : 100 - phase);
-          checksum += model.evaluate(k, {}).force_on_wheelset_N.z();
-        }
-        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      } while (elapsed < a.seconds);
-      const double us = elapsed / (2.0 * n) * 1e6, cpu_us = (thread_cpu_seconds() - c0) / (2.0 * n) * 1e6;
+      const WheelTiming t = time_wheelset_evaluations(a.seconds, [&](long n) {
+        const long phase = n % 100;  // 0 .. 0.1 mm and back in 2 µm steps
+        k.y_m = y0 + 2e-6 * (phase < 50 ? phase : 100 - phase);
+        checksum += model.evaluate(k, {}).force_on_wheelset_N.z();
+      });
+      const long n = t.evaluations;
+      const double elapsed = t.seconds, us = t.us_per_wheel, cpu_us = t.cpu_us_per_wheel;
       const auto windowed = model.windowed_searches() - w0, full = model.full_searches() - f0;
       const double share = windowed + full > 0 ? double(windowed) / double(windowed + full) : 0.0;
       fmt::print("{:<30} {:>10} {:>12} {:>10.2f} {:>10.2f} {:>8.1f}%\n", p.name, warm ? "on" : "off", 2 * n, us,
@@ -211,19 +219,13 @@ int run_bench(const BenchArgs& a) {
       if (c.mode == 0) left.resize(1);
       const auto probe = model.evaluate(k, {}, {left, right});
       const auto samplings0 = model.rail_samplings();
-      long n = 0;
-      const auto t0 = std::chrono::steady_clock::now();
-      const double c0 = thread_cpu_seconds();
-      double elapsed = 0;
-      do {
-        for (int i = 0; i < 100; ++i, ++n) {
-          if (c.mode == 1) left[1].profile = blade.at(0.5 + 3e-4 * ((n + 1) % 1500));  // n = 0 is the probe's
-          if (c.mode == 2) left[1].profile = prepared[(n + 1) % kPrepared];
-          checksum += model.evaluate(k, {}, {left, right}).force_on_wheelset_N.z();
-        }
-        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      } while (elapsed < a.seconds);
-      const double us = elapsed / (2.0 * n) * 1e6, cpu_us = (thread_cpu_seconds() - c0) / (2.0 * n) * 1e6;
+      const WheelTiming t = time_wheelset_evaluations(a.seconds, [&](long n) {
+        if (c.mode == 1) left[1].profile = blade.at(0.5 + 3e-4 * ((n + 1) % 1500));  // n = 0 is the probe's
+        if (c.mode == 2) left[1].profile = prepared[(n + 1) % kPrepared];
+        checksum += model.evaluate(k, {}, {left, right}).force_on_wheelset_N.z();
+      });
+      const long n = t.evaluations;
+      const double elapsed = t.seconds, us = t.us_per_wheel, cpu_us = t.cpu_us_per_wheel;
       const auto samplings = model.rail_samplings() - samplings0;
       fmt::print("{:<52} {:>8} {:>12} {:>10.2f} {:>10.2f} {:>10}\n", c.name, probe.wheel[0].patches.size(), 2 * n, us,
                  cpu_us, samplings);
