@@ -2,8 +2,9 @@
 // the scenario's FE track, all measured in one run: Newmark (one CHOLMOD factorisation, step
 // 10 µs) and the explicit solver unscaled, mass-scaled (m_c given by --mass-cap-kg) and
 // sub-cycled (docs/PHYSICS.md 1.1), each on one and on two threads. A bogie's four 54.5 kN
-// wheel loads move at 100 km/h from the middle of the track, from the static pre-load, in
-// coupling steps of 10 µs (set_loads + advance), as in a run. Also: the fill of 3×3 and 6×6
+// wheel loads move at 100 km/h on two rails (--rails; 'left'/'right', or a turnout's named
+// rails) from the middle of the track or --at-m, from the static pre-load, in coupling steps of
+// 10 µs (set_loads + advance), as in a run. Also: the fill of 3×3 and 6×6
 // node blocks of K̃, which decides whether block storage could pay (it moves b² values per
 // block against 12 bytes per nonzero in compressed rows).
 #include <time.h>
@@ -40,16 +41,33 @@ struct BenchArgs {
   double mass_cap_kg = 50;    // the mass-scaled case
   std::vector<std::string> cases{"newmark", "unscaled", "scaled", "subcycled"};
   std::vector<int> threads{1, 2};
+  std::vector<std::string> rails{"left", "right"};  // the two rails the bogie runs on
+  double at_m = -1;  // leading wheels' arc length on them; < 0: the middle of the longer rail
 };
 
-std::vector<vti::fe::RailLoad> bogie_loads(const vti::fe::TrackModel& m, double s0) {
+std::vector<vti::fe::RailLoad> bogie_loads(const vti::fe::TrackModel& m, const std::vector<std::string>& rails,
+                                           double at_m) {
+  std::vector<int> index;
+  double s0 = 0;
+  for (const std::string& name : rails) {
+    const int r = m.rail_index(name);
+    if (r < 0) {
+      std::string known;
+      for (const auto& rail : m.rails) known += (known.empty() ? "" : ", ") + rail.name;
+      throw std::invalid_argument("bench explicit: --rails: the track has no rail '" + name + "' (it has: " + known +
+                                  ")");
+    }
+    index.push_back(r);
+    const auto& s = m.rails[r].s_m;
+    s0 = std::max(s0, 0.5 * (s.front() + s.back()));
+    if (at_m >= 0 && !(at_m - 2.56 >= s.front() && at_m <= s.back()))
+      throw std::invalid_argument("bench explicit: --at-m " + std::to_string(at_m) + ": the bogie (2.56 m) must lie on rail '" +
+                                  name + "', s = " + std::to_string(s.front()) + " .. " + std::to_string(s.back()) + " m");
+  }
+  if (at_m >= 0) s0 = at_m;
   std::vector<vti::fe::RailLoad> loads;
   for (double off : {0.0, -2.56})
-    for (const char* rail : {"left", "right"}) {
-      const int r = m.rail_index(rail);
-      if (r >= 0) loads.push_back({r, s0 + off, 0.0, -54.5e3, 0.0});
-    }
-  if (loads.empty()) throw std::invalid_argument("bench explicit: the track has no rails 'left'/'right'");
+    for (const int r : index) loads.push_back({r, s0 + off, 0.0, -54.5e3, 0.0});
   return loads;
 }
 
@@ -142,15 +160,16 @@ int run_bench(const ScenarioArgs& args, const BenchArgs& a) {
   const vti::scenario::Scenario sc = args.load();
   const vti::fe::TrackModel model = vti::scenario::load_track_model(sc);
   const vti::fe::TrackSystem system(model);
-  double s_mid = 0;
-  for (const auto& r : model.rails) s_mid = std::max(s_mid, 0.5 * (r.s_m.front() + r.s_m.back()));
-  const auto loads = bogie_loads(model, s_mid);
+  if (a.rails.empty() || a.rails.size() > 2) throw std::invalid_argument("bench explicit: --rails takes one or two rail names");
+  const auto loads = bogie_loads(model, a.rails, a.at_m);
 
   nlohmann::json out = {{"benchmark", "explicit"},
                         {"version", VTISIM_VERSION},
                         {"scenario", sc.display_name()},
                         {"dofs_model", model.dof_count},
                         {"seconds_per_case", a.seconds},
+                        {"load_rails", a.rails},
+                        {"leading_load_start_m", loads.front().s_m},
                         {"note", "cost per 10 us of simulated time: one coupling step of 10 us "
                                  "(set_loads + advance) with a bogie's loads moving at 100 km/h"}};
   std::printf("%s: %d dofs; cost per 10 us of simulated time\n", sc.display_name().c_str(),
@@ -212,6 +231,11 @@ const CommandRegistration reg{CommandSpec{
           ->capture_default_str();
       cmd.add_option("--threads", a->threads, "Thread counts of the explicit cases")
           ->capture_default_str();
+      cmd.add_option("--rails", a->rails,
+                     "The rails the bogie's wheel loads run on (names as `vtisim model` lists them; a turnout's "
+                     "e.g. closure_left closure_right)")
+          ->capture_default_str();
+      cmd.add_option("--at-m", a->at_m, "Leading wheels' arc length on those rails at the start (default: the middle)");
       return [args, a] { return run_bench(*args, *a); };
     }}};
 
