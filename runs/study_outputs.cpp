@@ -19,7 +19,8 @@ std::string run_label(const StudyRun& r) {
       const char* linear = r.linear_solver == "klu" ? "KLU" : "CHOLMOD on K + cj C + cj^2 M";
       return fmt::format("{} (IDA + {}{})", r.name, linear, r.transport == "dds" ? ", DDS" : "");
     }
-    case StudyRole::implicit_inprocess: return r.name + " (Newmark + CHOLMOD)";
+    case StudyRole::implicit_inprocess:
+      return r.name + (r.mass == "lumped" ? " (Newmark + CHOLMOD, lumped M)" : " (Newmark + CHOLMOD)");
     case StudyRole::new_approach: return fmt::format("{} (explicit, m_c = {:g} kg)", r.name,
                                                      r.max_added_mass_kg);
   }
@@ -71,7 +72,7 @@ const nlohmann::json kPaperTable3 = {{"max_added_mass_kg", {20, 50, 100, 200}},
 std::vector<Figure> write_figure_data(const Study& s, const std::filesystem::path& out) {
   nlohmann::json runs = nlohmann::json::array();
   for (const StudyRun& r : s.runs)
-    runs.push_back({{"name", r.name}, {"role", study_role_name(r.role)}, {"label", run_label(r)}});
+    runs.push_back({{"name", r.name}, {"role", study_role_name(r.role)}, {"mass", r.mass}, {"label", run_label(r)}});
   const nlohmann::json formats = {"png", "svg"};
   nlohmann::json figures = nlohmann::json::array();
   std::vector<Figure> listed;

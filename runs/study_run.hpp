@@ -7,7 +7,10 @@
 //   track solver  report.track.solver (coupled) or report.solver (moving loads):
 //                 "implicit" -> ida, "newmark" -> newmark, "explicit" -> explicit;
 //   role          ida -> the `standard` reference, newmark -> the `implicit-inprocess`
-//                 reference, explicit -> a row of the new approach.
+//                 reference, explicit -> a row of the new approach;
+//   mass          report.track.mass (report.mass): "consistent" | "lumped" (Newmark with the
+//                 explicit track's lumped mass: a reference row, never the CPU reference
+//                 while a consistent-mass Newmark run is there).
 // CPU time counts every process of the run: report.cpu_s (the vehicle's, or the only one)
 // plus report.track_process.cpu_s of a two-process standard run.
 #include <filesystem>
@@ -45,6 +48,7 @@ struct StudyRun {
   std::string transport;     // "dds" | "inprocess" | "" (moving loads)
   std::string track_solver;  // "ida" | "newmark" | "explicit"
   std::string linear_solver;  // IDA's: "klu" | "cholmod_reduced" (report track.linear_solver)
+  std::string mass = "consistent";  // the implicit track's mass matrix: "consistent" | "lumped"
   std::string scenario, study_hash;
   std::optional<std::string> window;  // report.window (a name, or an object with "name")
   std::string route;                  // report.route when it names one, else the scenario

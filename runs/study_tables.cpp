@@ -99,9 +99,12 @@ Study make_study(std::vector<StudyRun> runs, int jobs) {
       s.standard = i;
       found_standard = true;
     }
-    if (runs[i].role == StudyRole::implicit_inprocess && !s.implicit_inprocess)
+    if (runs[i].role == StudyRole::implicit_inprocess && runs[i].mass == "consistent" && !s.implicit_inprocess)
       s.implicit_inprocess = i;
   }
+  // The CPU reference is Newmark with the consistent mass; with the lumped one alone, that one.
+  for (std::size_t i = 0; i < runs.size() && !s.implicit_inprocess; ++i)
+    if (runs[i].role == StudyRole::implicit_inprocess) s.implicit_inprocess = i;
   if (!found_standard)
     throw std::runtime_error("no `standard` reference among the runs (a run with the IDA + KLU "
                              "track, report.json track.solver = implicit)");
@@ -136,6 +139,7 @@ nlohmann::json study_table_json(const Study& s, const MachineInfo& m) {
     rows.push_back({{"name", r.name},
                     {"mode", r.mode},
                     {"track_solver", r.track_solver},
+                    {"mass", s.runs[i].track_solver == "explicit" ? "lumped" : s.runs[i].mass},
                     {"max_added_mass_kg", r.max_added_mass_kg},
                     {"subcycling", r.subcycled},
                     {"dt_s", r.dt_s},
@@ -199,6 +203,7 @@ std::vector<TextTable> study_text_tables(const Study& s) {
           (r.track_solver != "ida"       ? std::string("Newmark + CHOLMOD")
            : r.linear_solver == "klu"    ? std::string("IDA + KLU")
                                          : std::string("IDA + reduced CHOLMOD solve")) +
+          (r.mass == "lumped" ? ", lumped mass (the explicit track's)" : "") +
           (r.kind == "moving_loads" ? ", moving loads"
            : r.transport == "dds"   ? ", own process, DDS exchange"
                                     : ", in the vehicle's loop");

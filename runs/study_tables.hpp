@@ -40,7 +40,7 @@ struct Study {
   RouteZone zone;
   std::vector<StudyRun> runs;  // in the order given
   std::size_t standard = 0;    // index of the standard reference (the first IDA run)
-  std::optional<std::size_t> implicit_inprocess;  // the first Newmark run
+  std::optional<std::size_t> implicit_inprocess;  // the first Newmark run with the consistent mass (else the first)
   int jobs = 1;                // > 1: runs were made this many at a time (timings disturbed)
 };
 // Checks that the runs belong to one study and finds the references; throws

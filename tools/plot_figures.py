@@ -78,6 +78,8 @@ def plot_wheels(run_dir):
 
 
 STYLE = {"standard": dict(color="black", lw=1.6), "implicit-inprocess": dict(color="tab:red", lw=1.2, ls="--")}
+# Newmark with the explicit track's lumped mass (compare --lumped): a reference of its own.
+LUMPED_STYLE = dict(color="tab:green", lw=1.2, ls="-.")
 
 
 def plot_series(study_dir, spec):
@@ -89,7 +91,8 @@ def plot_series(study_dir, spec):
         rs = series.get(run["name"], [])
         if not rs:
             continue
-        style = STYLE.get(run["role"], dict(lw=0.9))
+        style = LUMPED_STYLE if run["role"] == "implicit-inprocess" and run.get("mass") == "lumped" \
+            else STYLE.get(run["role"], dict(lw=0.9))
         ax.plot([float(r["position_m"]) for r in rs], [float(r[column]) * scale for r in rs],
                 label=run["label"], **style)
     ax.set_xlabel("wheel position along the route (m)")

@@ -76,40 +76,48 @@ TEST(CliCompare, ShortTangentStudyWritesTablesFiguresAndAPageABrowserShows) {
   // two runs at a time, so the test stays well under a minute on a loaded machine.
   auto r = run_vtisim("compare " + kVehicleScenario +
                       " --set end_time_s=0.0005 --set vehicle.start_position_m=33"
-                      " --mass-scaling 0,100 --subcycled --rotary --jobs 2 --quiet --out " + out.string());
+                      " --mass-scaling 0,100 --subcycled --rotary --lumped --jobs 2 --quiet --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
 
   const auto table = nlohmann::json::parse(slurp(out / "table.json"));
-  ASSERT_EQ(table["rows"].size(), 6u);
+  ASSERT_EQ(table["rows"].size(), 7u);
   std::set<std::string> names;
   for (const auto& row : table["rows"]) names.insert(row["name"].get<std::string>());
-  EXPECT_EQ(names, (std::set<std::string>{"standard", "implicit-inprocess", "new-mc0",
-                                          "new-mc100", "new-subcycled", "new-subcycled-rotary"}));
+  EXPECT_EQ(names, (std::set<std::string>{"standard", "implicit-inprocess", "implicit-inprocess-lumped",
+                                          "new-mc0", "new-mc100", "new-subcycled", "new-subcycled-rotary"}));
   // --rotary: subcycled with the bending rotations' inertia raised; flagged with the inertia
   // it added. On the tangent track's 0.1 m elements it changes the rail displacement little:
   // measured 0.0011 % (new-subcycled 0.0010 %); 0.005 % catches a mass-scaled run (0.013 %).
-  EXPECT_EQ(table["rows"][5]["name"], "new-subcycled-rotary");
-  EXPECT_EQ(table["rows"][5]["subcycling"], true);
-  EXPECT_EQ(table["rows"][5]["rotary_inertia_scaling"], true);
-  EXPECT_GT(table["rows"][5]["added_rotary_inertia_kgm2"].get<double>(), 0.0);
-  EXPECT_EQ(table["rows"][4]["rotary_inertia_scaling"], false);
+  EXPECT_EQ(table["rows"][6]["name"], "new-subcycled-rotary");
+  EXPECT_EQ(table["rows"][6]["subcycling"], true);
+  EXPECT_EQ(table["rows"][6]["rotary_inertia_scaling"], true);
+  EXPECT_GT(table["rows"][6]["added_rotary_inertia_kgm2"].get<double>(), 0.0);
+  EXPECT_EQ(table["rows"][5]["rotary_inertia_scaling"], false);
   std::printf("new-subcycled-rotary: %.5f %% in rail displacement against the standard run\n",
-              table["rows"][5]["max_rel_displacement_diff_pct"].get<double>());
-  EXPECT_LT(table["rows"][5]["max_rel_displacement_diff_pct"].get<double>(), 0.005);
+              table["rows"][6]["max_rel_displacement_diff_pct"].get<double>());
+  EXPECT_LT(table["rows"][6]["max_rel_displacement_diff_pct"].get<double>(), 0.005);
   // --subcycled: the unscaled multi-rate run, flagged; it integrates the same unscaled physics
   // as new-mc0 and agrees with the standard run as closely: measured 0.0010 % (new-mc0
   // 0.0008 %, new-mc100 0.013 %), so 0.005 % catches a run that was mass-scaled.
-  EXPECT_EQ(table["rows"][4]["name"], "new-subcycled");
-  EXPECT_EQ(table["rows"][4]["subcycling"], true);
-  EXPECT_EQ(table["rows"][2]["subcycling"], false);
-  EXPECT_LT(table["rows"][4]["max_rel_displacement_diff_pct"].get<double>(), 0.005);
+  EXPECT_EQ(table["rows"][5]["name"], "new-subcycled");
+  EXPECT_EQ(table["rows"][5]["subcycling"], true);
+  EXPECT_EQ(table["rows"][3]["subcycling"], false);
+  EXPECT_LT(table["rows"][5]["max_rel_displacement_diff_pct"].get<double>(), 0.005);
   EXPECT_EQ(table["rows"][0]["track_solver"], "ida");
   EXPECT_EQ(table["rows"][1]["track_solver"], "newmark");
-  EXPECT_EQ(table["rows"][2]["track_solver"], "explicit");
+  EXPECT_EQ(table["rows"][3]["track_solver"], "explicit");
   // The two implicit references integrate the same linear track at the same 10 µs step:
   // measured 1.7e-4 % apart in rail displacement on 1 ms; 0.01 % would catch a track
   // solved differently (another step, load timing or rail).
   EXPECT_LT(table["rows"][1]["max_rel_displacement_diff_pct"].get<double>(), 0.01);
+  // --lumped: Newmark with the explicit track's lumped mass, marked; the CPU ratios stay
+  // against the consistent-mass run.
+  EXPECT_EQ(table["rows"][2]["name"], "implicit-inprocess-lumped");
+  EXPECT_EQ(table["rows"][2]["track_solver"], "newmark");
+  EXPECT_EQ(table["rows"][2]["mass"], "lumped");
+  EXPECT_EQ(table["rows"][1]["mass"], "consistent");
+  EXPECT_DOUBLE_EQ(table["rows"][1]["speedup_vs_implicit_inprocess"].get<double>(), 1.0);
+  EXPECT_NE(slurp(out / "table.md").find("Newmark + CHOLMOD, lumped mass (the explicit track's)"), std::string::npos);
   // Every run's CPU counts: the standard run's track process alone does IDA's work.
   EXPECT_GT(table["rows"][0]["cpu_s"].get<double>(), 0.0);
   EXPECT_EQ(table["rows"][0]["speedup_vs_standard"].get<double>(), 1.0);
@@ -144,7 +152,7 @@ TEST(CliCompare, ShortTangentStudyWritesTablesFiguresAndAPageABrowserShows) {
   EXPECT_EQ(seen["images"], 3);
   EXPECT_EQ(seen["loaded"], 3);
   EXPECT_EQ(seen["tables"], 2);
-  EXPECT_EQ(seen["rows"], 6);  // 2 references + 4 new-approach rows (m_c 0, 100, subcycled, rotary)
+  EXPECT_EQ(seen["rows"], 7);  // 3 references (IDA, Newmark, lumped Newmark) + 4 new-approach rows (m_c 0, 100, subcycled, rotary)
 }
 
 TEST(CliCompare, FromBuildsAStudyOfOneCaseAndRefusesMixedScenarios) {

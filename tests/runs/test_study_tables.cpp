@@ -124,8 +124,9 @@ TEST(StudyTables, SpeedUpsAndDifferencesFromKnownRuns) {
   EXPECT_EQ(mc50["subcycling"], false);
   EXPECT_EQ(mc50["rotary_inertia_scaling"], false);
   EXPECT_EQ(mc50["added_rotary_inertia_kgm2"], 0.0);
-  // The eleven keys, `subcycling` and the two of rotary-inertia scaling.
-  EXPECT_EQ(mc50.size(), 14u);
+  EXPECT_EQ(mc50["mass"], "lumped");
+  // The eleven keys, `subcycling`, the two of rotary-inertia scaling and the mass matrix.
+  EXPECT_EQ(mc50.size(), 15u);
 
   const auto tables = study_text_tables(study);
   ASSERT_EQ(tables.size(), 2u);
@@ -198,6 +199,40 @@ TEST(StudyTables, RotaryScaledRunNamesItsAddedInertia) {
   EXPECT_EQ(tables[1].rows[0][1], "0, subcycled (2 classes), rotary inertia +36.4 kg·m²");
   EXPECT_EQ(tables[1].rows[1][1], "0");
   EXPECT_NE(to_markdown(tables).find("translational mass unchanged"), std::string::npos);
+}
+
+// Newmark with the lumped mass (compare --lumped; report track.mass) is a reference row of
+// Table 2 that says so, and the CPU ratios stay against Newmark with the consistent mass, listed
+// after it or before; a mass that is neither is refused.
+TEST(StudyTables, LumpedNewmarkIsMarkedAndIsNotTheCpuReference) {
+  vti::test::TempDir root("study_lumped");
+  const auto ref = reference_rows();
+  auto with_mass = [&](const std::string& name, double cpu_s, const std::string& mass) {
+    const auto dir = make_run(root.path, name, "newmark", cpu_s, 0, 0, ref);
+    nlohmann::json r = nlohmann::json::parse(std::ifstream(dir / "report.json"));
+    r["track"]["mass"] = mass;
+    std::ofstream(dir / "report.json") << r.dump(2);
+    return dir;
+  };
+  std::vector<StudyRun> runs;
+  runs.push_back(read_study_run(make_run(root.path, "standard", "implicit", 60, 40, 0, ref)));
+  runs.push_back(read_study_run(with_mass("implicit-inprocess-lumped", 16, "lumped")));
+  runs.push_back(read_study_run(with_mass("implicit-inprocess", 20, "consistent")));
+  runs.push_back(read_study_run(make_run(root.path, "new-mc0", "explicit", 10, 0, 0, ref)));
+  EXPECT_EQ(runs[1].mass, "lumped");
+  EXPECT_EQ(runs[2].mass, "consistent");
+  const Study study = make_study(std::move(runs));
+  ASSERT_TRUE(study.implicit_inprocess);
+  EXPECT_EQ(*study.implicit_inprocess, 2u);
+  const nlohmann::json table = study_table_json(study, {"a CPU", 2, "abc1234"});
+  EXPECT_EQ(table["rows"][1]["mass"], "lumped");
+  EXPECT_EQ(table["rows"][3]["mass"], "lumped");  // the explicit track's is lumped
+  EXPECT_NEAR(table["rows"][3]["speedup_vs_implicit_inprocess"].get<double>(), 2.0, 1e-12);  // 20 / 10 s
+  const auto tables = study_text_tables(study);
+  ASSERT_EQ(tables[0].rows.size(), 3u);
+  EXPECT_EQ(tables[0].rows[1][1], "Newmark + CHOLMOD, lumped mass (the explicit track's), in the vehicle's loop");
+  EXPECT_EQ(tables[0].rows[2][1], "Newmark + CHOLMOD, in the vehicle's loop");
+  EXPECT_THROW(read_study_run(with_mass("implicit-inprocess-odd", 20, "diagonal")), std::runtime_error);
 }
 
 TEST(StudyTables, RefusesRunsOfAnotherCaseOrWindowAndAStudyWithoutStandard) {

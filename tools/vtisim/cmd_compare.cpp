@@ -2,6 +2,8 @@
 // another in their own processes (`vtisim run`, so each run's CPU and wall time are its own),
 //   standard            the standard approach: IDA + KLU track in its own process, DDS exchange
 //   implicit-inprocess  Newmark + CHOLMOD track inside the vehicle's loop (no exchange)
+//   implicit-inprocess-lumped  (--lumped) the same with the explicit track's lumped mass: what
+//                       of the new approach's difference is the mass matrix, not the scheme
 //   new-mcM             the new approach, explicit track with mass scaling m_c = M kg
 // into OUT/runs/NAME, then writes the study's outputs (runs/study_outputs.hpp: tables,
 // figures, index.html).
@@ -37,6 +39,7 @@ struct CompareArgs {
   bool no_figures = false;
   bool subcycled = false;  // also the unscaled, subcycled new approach (row new-subcycled)
   bool rotary = false;     // also subcycled with rotary-inertia scaling (new-subcycled-rotary)
+  bool lumped = false;     // also Newmark with the lumped mass (implicit-inprocess-lumped)
 };
 
 vti::runs::StudyOutputOptions output_options(const CompareArgs& a) {
@@ -76,7 +79,7 @@ struct PlannedRun {
 // The runs of a study on this scenario.
 std::vector<PlannedRun> plan_runs(const vti::scenario::Scenario& s,
                                   const std::vector<double>& mass_scaling, bool subcycled,
-                                  bool rotary) {
+                                  bool rotary, bool lumped) {
   const bool rigid = s.has("track.type") && s.text("track.type") == "rigid";
   if (rigid)
     throw std::runtime_error(s.display_name() + ": track.type is rigid; a method comparison "
@@ -88,6 +91,10 @@ std::vector<PlannedRun> plan_runs(const vti::scenario::Scenario& s,
                                  "solver.implicit.method=ida"}});
     runs.push_back({"implicit-inprocess", {"--mode", "standard", "--transport", "inprocess",
                                            "--set", "solver.implicit.method=newmark"}});
+    if (lumped)
+      runs.push_back({"implicit-inprocess-lumped",
+                      {"--mode", "standard", "--transport", "inprocess", "--set",
+                       "solver.implicit.method=newmark", "--set", "solver.implicit.mass=lumped"}});
     for (double m : mass_scaling)
       runs.push_back({"new-mc" + mc_text(m),
                       {"--mode", "new", "--set",
@@ -104,6 +111,9 @@ std::vector<PlannedRun> plan_runs(const vti::scenario::Scenario& s,
   } else {
     runs.push_back({"standard", {"--set", "solver.method=implicit"}});
     runs.push_back({"implicit-inprocess", {"--set", "solver.method=newmark"}});
+    if (lumped)
+      runs.push_back({"implicit-inprocess-lumped",
+                      {"--set", "solver.method=newmark", "--set", "solver.implicit.mass=lumped"}});
     for (double m : mass_scaling)
       runs.push_back({"new-mc" + mc_text(m),
                       {"--set", "solver.method=explicit", "--set",
@@ -155,7 +165,7 @@ int run_study(const CompareArgs& a) {
   const auto scenario = a.scenario.load();
   check_window(scenario, a.window);
   const std::vector<PlannedRun> plan =
-      plan_runs(scenario, parse_mass_scaling(a.mass_scaling), a.subcycled, a.rotary);
+      plan_runs(scenario, parse_mass_scaling(a.mass_scaling), a.subcycled, a.rotary, a.lumped);
   std::filesystem::create_directories(a.out / "runs");
   // An older study's outputs must not pass for this one's if a run fails.
   for (const char* old : {"index.html", "table.md", "table.json", "figures.json"}) {
@@ -230,6 +240,11 @@ const CommandRegistration reg{CommandSpec{
                    "Also run the new approach unscaled, subcycled, with the bending rotations' "
                    "inertia raised to their translations' steps "
                    "(solver.explicit.rotary_inertia_scaling, docs/PHYSICS.md 1.1)");
+      cmd.add_flag("--lumped", a->lumped,
+                   "Also run Newmark in the vehicle's loop with the explicit track's lumped mass "
+                   "(solver.implicit.mass: lumped, docs/PHYSICS.md 1.2), row "
+                   "implicit-inprocess-lumped: the part of the new approach's difference that is "
+                   "the mass matrix, not the time integration");
       cmd.add_option("--out", a->out, "Output folder of the study (runs in OUT/runs/NAME)")
           ->required();
       cmd.add_option("--jobs", a->jobs,
