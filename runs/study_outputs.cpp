@@ -72,7 +72,8 @@ const nlohmann::json kPaperTable3 = {{"max_added_mass_kg", {20, 50, 100, 200}},
 std::vector<Figure> write_figure_data(const Study& s, const std::filesystem::path& out) {
   nlohmann::json runs = nlohmann::json::array();
   for (const StudyRun& r : s.runs)
-    runs.push_back({{"name", r.name}, {"role", study_role_name(r.role)}, {"mass", r.mass}, {"label", run_label(r)}});
+    runs.push_back(
+        {{"name", r.name}, {"role", study_role_name(r.role)}, {"mass", r.mass}, {"label", run_label(r)}});
   const nlohmann::json formats = {"png", "svg"};
   nlohmann::json figures = nlohmann::json::array();
   std::vector<Figure> listed;

@@ -133,11 +133,11 @@ StudyRun read_study_run(const std::filesystem::path& dir) {
            : r.track_solver == "newmark" ? StudyRole::implicit_inprocess
                                          : StudyRole::new_approach;
   r.linear_solver = solver.value("linear_solver", "klu");  // older reports: KLU was the only one
-  if (r.track_solver != "explicit") {  // older reports: consistent was the only one
-    r.mass = solver.value("mass", "consistent");
-    if (r.mass != "consistent" && r.mass != "lumped")
-      bad(report_file, "track mass '" + r.mass + "' is neither consistent nor lumped");
-  }
+  // The explicit track's mass is lumped by construction; an implicit one says which (older
+  // reports: consistent was the only one).
+  r.mass = r.track_solver == "explicit" ? "lumped" : solver.value("mass", "consistent");
+  if (r.mass != "consistent" && r.mass != "lumped")
+    bad(report_file, "track mass '" + r.mass + "' is neither consistent nor lumped");
   r.transport = j.value("transport", "");
   r.processes = j.value("processes", 1);
   r.dt_s = number_at(j, base / "dt_s", report_file);

@@ -48,7 +48,7 @@ struct StudyRun {
   std::string transport;     // "dds" | "inprocess" | "" (moving loads)
   std::string track_solver;  // "ida" | "newmark" | "explicit"
   std::string linear_solver;  // IDA's: "klu" | "cholmod_reduced" (report track.linear_solver)
-  std::string mass = "consistent";  // the implicit track's mass matrix: "consistent" | "lumped"
+  std::string mass = "consistent";  // the track's mass matrix: "consistent" | "lumped" (explicit: always)
   std::string scenario, study_hash;
   std::optional<std::string> window;  // report.window (a name, or an object with "name")
   std::string route;                  // report.route when it names one, else the scenario

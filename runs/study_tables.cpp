@@ -99,7 +99,8 @@ Study make_study(std::vector<StudyRun> runs, int jobs) {
       s.standard = i;
       found_standard = true;
     }
-    if (runs[i].role == StudyRole::implicit_inprocess && runs[i].mass == "consistent" && !s.implicit_inprocess)
+    if (runs[i].role == StudyRole::implicit_inprocess && runs[i].mass == "consistent" &&
+        !s.implicit_inprocess)
       s.implicit_inprocess = i;
   }
   // The CPU reference is Newmark with the consistent mass; with the lumped one alone, that one.
@@ -139,7 +140,7 @@ nlohmann::json study_table_json(const Study& s, const MachineInfo& m) {
     rows.push_back({{"name", r.name},
                     {"mode", r.mode},
                     {"track_solver", r.track_solver},
-                    {"mass", s.runs[i].track_solver == "explicit" ? "lumped" : s.runs[i].mass},
+                    {"mass", s.runs[i].mass},
                     {"max_added_mass_kg", r.max_added_mass_kg},
                     {"subcycling", r.subcycled},
                     {"dt_s", r.dt_s},
