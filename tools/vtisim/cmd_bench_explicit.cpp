@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "runs/run_output.hpp"
@@ -45,6 +46,9 @@ struct BenchArgs {
   double at_m = -1;  // leading wheels' arc length on them; < 0: the middle of the longer rail
 };
 
+// The Manchester vehicle's bogie wheelbase: the trailing wheels' distance behind the leading ones.
+constexpr double kBogieWheelbase_m = 2.56;
+
 std::vector<vti::fe::RailLoad> bogie_loads(const vti::fe::TrackModel& m, const std::vector<std::string>& rails,
                                            double at_m) {
   std::vector<int> index;
@@ -60,13 +64,14 @@ std::vector<vti::fe::RailLoad> bogie_loads(const vti::fe::TrackModel& m, const s
     index.push_back(r);
     const auto& s = m.rails[r].s_m;
     s0 = std::max(s0, 0.5 * (s.front() + s.back()));
-    if (at_m >= 0 && !(at_m - 2.56 >= s.front() && at_m <= s.back()))
-      throw std::invalid_argument("bench explicit: --at-m " + std::to_string(at_m) + ": the bogie (2.56 m) must lie on rail '" +
-                                  name + "', s = " + std::to_string(s.front()) + " .. " + std::to_string(s.back()) + " m");
+    if (at_m >= 0 && !(at_m - kBogieWheelbase_m >= s.front() && at_m <= s.back()))
+      throw std::invalid_argument(fmt::format(
+          "bench explicit: --at-m {:g}: the bogie ({:g} m) must lie on rail '{}', s = {:g} .. {:g} m", at_m,
+          kBogieWheelbase_m, name, s.front(), s.back()));
   }
   if (at_m >= 0) s0 = at_m;
   std::vector<vti::fe::RailLoad> loads;
-  for (double off : {0.0, -2.56})
+  for (double off : {0.0, -kBogieWheelbase_m})
     for (const int r : index) loads.push_back({r, s0 + off, 0.0, -54.5e3, 0.0});
   return loads;
 }
